@@ -49,8 +49,10 @@ WheelsetPose poseRelativeTo(const Frame& frame, const Eigen::Matrix3d& rotation,
 
 ContactTable::Options WheelsetTrackContact::defaultTableOptions() {
     ContactTable::Options o;
-    o.lateralRange = 15e-3;
-    o.lateralNodes = 301;
+    // ±20 mm: the flangeway of 1520 mm track with 10 mm of widening is ±12 mm, and each wheel is
+    // looked up against its own rail, displaced by half the widening.
+    o.lateralRange = 20e-3;
+    o.lateralNodes = 401;
     o.yawNodes = {0.0, 0.005, 0.010, 0.020, 0.040};
     return o;
 }
@@ -68,6 +70,12 @@ WheelsetTrackContact::WheelsetTrackContact(std::shared_ptr<const Track> track,
 
 void WheelsetTrackContact::setWheelProfile(Side side, const Profile& profile) {
     geometry_.setWheelProfile(side, profile);
+    table_.rebuild(geometry_);
+}
+
+void WheelsetTrackContact::setWheelProfiles(const Profile& left, const Profile& right) {
+    geometry_.setWheelProfile(Side::Left, left);
+    geometry_.setWheelProfile(Side::Right, right);
     table_.rebuild(geometry_);
 }
 

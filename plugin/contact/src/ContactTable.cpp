@@ -26,15 +26,27 @@ void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
     pool_.clear();
     ContactWorkspace ws;
     WheelsetContact contact;
+    const int centre = ny / 2;
+    first_ = 0;
+    last_ = ny - 1;
     for (std::size_t j = 0; j < options_.yawNodes.size(); ++j) {
         // March outwards from the centre so that each node starts from its neighbour's roll.
         for (int m = 0; m < ny; ++m) {
-            const int centre = ny / 2;
             const int i = m <= centre ? centre - m : m;
+            if (i < first_ || i > last_) continue;  // beyond where a wheel left its rail
             const int neighbour = m == 0 ? -1 : (m <= centre ? i + 1 : i - 1);
             const double guess = neighbour < 0 ? 0.0 : nodes_[j * ny + neighbour].pose.roll;
             const double y = -options_.lateralRange + i * lateralStep_;
-            const WheelsetPose pose = geometry.solveRigid(y, options_.yawNodes[j], std::nullopt, ws, guess);
+            WheelsetPose pose;
+            try {
+                pose = geometry.solveRigid(y, options_.yawNodes[j], std::nullopt, ws, guess);
+            } catch (const Error&) {
+                // Far out a wheel climbs off its rail: the table ends there (a lookup beyond is
+                // a derailment). Near the centre the profiles cannot be in contact at all.
+                if (std::abs(y) < kMinimumRange) throw;
+                (i < centre ? first_ : last_) = i < centre ? i + 1 : i - 1;
+                continue;
+            }
             geometry.evaluate(pose, contact, ws);
             Node& n = nodes_[j * ny + i];
             n.pose = pose;
@@ -79,8 +91,8 @@ struct Identity {
 
 bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
     const double u = (y + options_.lateralRange) / lateralStep_;
-    if (!(u >= 0.0) || u > options_.lateralNodes - 1.0) return false;
-    const int i = std::min(static_cast<int>(u), options_.lateralNodes - 2);
+    if (!(u >= first_) || u > last_) return false;
+    const int i = std::min(static_cast<int>(u), last_ - 1);
     const double w = u - i;
     // Yaw: interpolate in yaw² between the bracketing |yaw| nodes.
     const auto& yn = options_.yawNodes;

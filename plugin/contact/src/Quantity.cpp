@@ -32,6 +32,9 @@ const std::map<std::string, Unit>& units() {
         {"m/s", {D::Speed, 1.0}}, {"km/h", {D::Speed, 1.0 / 3.6}},
         {"rad", {D::Angle, 1.0}}, {"mrad", {D::Angle, 1e-3}}, {"deg", {D::Angle, M_PI / 180.0}},
         {"s", {D::Time, 1.0}}, {"ms", {D::Time, 1e-3}},
+        {"Pa", {D::Pressure, 1.0}}, {"kPa", {D::Pressure, 1e3}}, {"MPa", {D::Pressure, 1e6}}, {"GPa", {D::Pressure, 1e9}},
+        {"m^3", {D::Volume, 1.0}}, {"mm^3", {D::Volume, 1e-9}},
+        {"m^3/J", {D::WearCoefficient, 1.0}},
     };
     return table;
 }
@@ -59,6 +62,9 @@ const char* siUnit(Dimension d) {
         case Dimension::Speed: return "m/s";
         case Dimension::Angle: return "rad";
         case Dimension::Time: return "s";
+        case Dimension::Pressure: return "Pa";
+        case Dimension::Volume: return "m^3";
+        case Dimension::WearCoefficient: return "m^3/J";
     }
     return "?";
 }

@@ -141,8 +141,10 @@ WheelsetPose WheelsetContactGeometry::solveRigid(double y, double yaw, std::opti
     double r = pose.roll, previous = std::numeric_limits<double>::infinity();
     for (int iteration = 0; iteration < 100; ++iteration) {
         const double f = g.left - g.right;
-        if (std::abs(f) < tolerance) {
-            pose.z -= g.left;
+        // Converged, or bracketed to nothing: the sampled surfaces make the gap difference step
+        // by up to nanometres, so it may never fall below the tolerance exactly.
+        if (std::abs(f) < tolerance || (haveLo && haveHi && hi - lo < 1e-12)) {
+            pose.z -= std::min(g.left, g.right);
             return pose;
         }
         if (f < 0.0) {

@@ -84,7 +84,7 @@ struct WheelsetLoads {
 
 class WheelsetTrackContact {
 public:
-    /// Contact table defaults for dynamics: ±15 mm, yaw up to 40 mrad.
+    /// Contact table defaults for dynamics: ±20 mm every 0.1 mm, yaw up to 40 mrad.
     static ContactTable::Options defaultTableOptions();
 
     /// Builds the contact geometry and table from the wheels and the track's rails. The track is
@@ -96,6 +96,8 @@ public:
 
     /// Replace a worn profile and rebuild the table (mountings stay those of the new profiles).
     void setWheelProfile(Side side, const Profile& profile);
+    /// Both wheels at once, one table rebuild.
+    void setWheelProfiles(const Profile& left, const Profile& right);
     void setRailProfile(Side side, const Profile& profile);
 
     const Track& track() const { return *track_; }

@@ -39,11 +39,13 @@ public:
     void rebuild(const WheelsetContactGeometry& geometry);
 
     /// Rigid-contact geometry at lateral displacement y and yaw. Returns false outside the
-    /// table's lateral range (yaw beyond the last node is clamped to it).
+    /// table's lateral range (yaw beyond the last node is clamped to it). Where the rigid
+    /// contact cannot be found far out (a wheel climbing off its rail), the range ends before.
     bool lookup(double y, double yaw, WheelsetContact& out) const;
 
-    double lateralMin() const { return -options_.lateralRange; }
-    double lateralMax() const { return options_.lateralRange; }
+    /// The lateral range covered: the options' range, less where a wheel climbed off its rail.
+    double lateralMin() const { return -options_.lateralRange + first_ * lateralStep_; }
+    double lateralMax() const { return -options_.lateralRange + last_ * lateralStep_; }
     const Options& options() const { return options_; }
 
 private:
@@ -62,8 +64,12 @@ private:
         return nodes_[static_cast<std::size_t>(yaw) * options_.lateralNodes + lateral];
     }
 
+    /// Within this of the centre every node must solve [m].
+    static constexpr double kMinimumRange = 3e-3;
+
     Options options_;
     double lateralStep_ = 0.0, separationStep_ = 0.0;
+    int first_ = 0, last_ = 0;  // valid nodes
     std::vector<Node> nodes_;
     std::vector<SeparationNode> pool_;
 };

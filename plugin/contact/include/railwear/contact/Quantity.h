@@ -23,6 +23,9 @@ enum class Dimension {
     Speed,
     Angle,
     Time,
+    Pressure,             ///< Pa
+    Volume,               ///< m³ (wear volumes)
+    WearCoefficient,      ///< m³/J
 };
 
 /// The SI unit of a dimension as written in files ("N/m", "kg*m^2", …).
