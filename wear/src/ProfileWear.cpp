@@ -64,12 +64,24 @@ std::string describe(const std::vector<ProfileIssue>& issues) {
     return s;
 }
 
-// The new profile's issues that the old one did not have: a rail's head underside, for one, is
-// multi-valued by nature. New points lie at the old profile's arcs, so arcs compare directly.
-std::vector<ProfileIssue> degenerations(const Profile& after, const std::vector<ProfileIssue>& before) {
+// The old profile's arc at a new profile's arc: point i of the new profile is the image of the
+// old profile at arc x.arc[i], and wear changes arc lengths, so arcs map through the points.
+double oldArc(const Profile& after, const Sampled& x, double arc) {
+    std::size_t i = 0;
+    while (i + 1 < after.size() && after.arcOfPoint(i + 1) <= arc) ++i;
+    if (i + 1 >= after.size()) return x.arc.back();
+    const double f = (arc - after.arcOfPoint(i)) / (after.arcOfPoint(i + 1) - after.arcOfPoint(i));
+    return x.arc[i] + f * (x.arc[i + 1] - x.arc[i]);
+}
+
+// The new profile's issues, in old arcs, that the old one did not have: a rail's head
+// underside, for one, is multi-valued by nature.
+std::vector<ProfileIssue> degenerations(const Profile& after, const Sampled& x, const std::vector<ProfileIssue>& before) {
     constexpr double tolerance = 1e-3;  // [m] of arc
     std::vector<ProfileIssue> out;
-    for (const ProfileIssue& issue : after.diagnose()) {
+    for (ProfileIssue issue : after.diagnose()) {
+        issue.arcBegin = oldArc(after, x, issue.arcBegin);
+        issue.arcEnd = oldArc(after, x, issue.arcEnd);
         const bool natural = std::any_of(before.begin(), before.end(), [&](const ProfileIssue& b) {
             return b.type == issue.type && issue.arcBegin >= b.arcBegin - tolerance &&
                    issue.arcEnd <= b.arcEnd + tolerance;
@@ -86,16 +98,20 @@ WornProfile wear(const Profile& p, const WearDistribution& w, const Spread& spre
     std::vector<double> depth = x.depth;
     WornProfile out{moved(p, x, depth), volume(x, depth), 0.0, 0.0, {}};
     for (int attempt = 0; attempt < 8; ++attempt) {
-        const std::vector<ProfileIssue> issues = degenerations(out.profile, natural);
+        const std::vector<ProfileIssue> issues = degenerations(out.profile, x, natural);
         if (issues.empty()) break;
         if (o.degeneration == DegenerationPolicy::Stop)
             throw Error("the wear step makes the " + std::string(toString(p.kind())) + " profile '" + p.name() +
                         "' degenerate: " + describe(issues) + "; reduce the wear per step or let it roll back");
         if (attempt == 7) throw Error("rolling back did not repair the profile '" + p.name() + "': " + describe(issues));
+        // Take the wear back over the section and fade it in again over a margin that widens
+        // with every attempt: a hard cut would leave a step that overhangs in its turn.
+        const double margin = o.rollBackMargin * (1 << attempt);
         for (const ProfileIssue& issue : issues) {
-            for (std::size_t i = 0; i < x.arc.size(); ++i)
-                if (x.arc[i] > issue.arcBegin - o.rollBackMargin && x.arc[i] < issue.arcEnd + o.rollBackMargin)
-                    depth[i] = 0.0;
+            for (std::size_t i = 0; i < x.arc.size(); ++i) {
+                const double d = std::max(issue.arcBegin - x.arc[i], x.arc[i] - issue.arcEnd);
+                if (d < margin) depth[i] *= d <= 0.0 ? 0.0 : 0.5 * (1.0 - std::cos(M_PI * d / margin));
+            }
             out.rolledBack.push_back(issue);
         }
         out.profile = moved(p, x, depth);
