@@ -44,8 +44,10 @@ const char* sideName(int k) { return k == 0 ? "left" : "right"; }
 }  // namespace
 
 Vehicle::Vehicle(RailSystem& system, const VehicleDescription& d, std::shared_ptr<const Track> track,
-                 const ContactModel& contact, double start, double speed)
-    : system_(system), description_(d), track_(std::move(track)), contact_(contact), start_(start), speed_(speed) {
+                 const ContactModel& contact, double start, double speed,
+                 std::vector<std::shared_ptr<WheelsetTrackContact>> contacts)
+    : system_(system), description_(d), track_(std::move(track)), contact_(contact), start_(start), speed_(speed),
+      given_(std::move(contacts)) {
     if (!(speed > 0.0)) throw Error("the vehicle needs a forward speed", d.file, 0, "speed");
     addBody(d.carBody, {0.0, 0.0, d.carBody.height});
     for (int bogie = 0; bogie < 2; ++bogie) {
@@ -82,7 +84,9 @@ SuspensionElement Vehicle::addSpring(const std::string& name, const Body& a, con
 void Vehicle::addWheelset(const std::string& name, double x, double load, const Profile& left, const Profile& right) {
     const WheelsetData& w = description_.wheelset;
     const WheelsetDimensions dims{w.backToBack, 0.070, w.radius};
-    auto contact = std::make_shared<WheelsetTrackContact>(track_, left, right, dims, contact_);
+    const std::size_t index = wheelsets_.size();
+    auto contact = index < given_.size() ? given_[index]
+                                         : std::make_shared<WheelsetTrackContact>(track_, left, right, dims, contact_);
     // Sit the wheelset at the static approach of its wheel load.
     QuasiStaticCase c;
     c.verticalForce = load;
@@ -196,6 +200,18 @@ void Vehicle::buildThreePieceBogie(int index, double x, const ThreePieceBogieDat
         FrictionDamper(system_.forces, car.body, bolster, point - car.position, point - bodyOf(bolster).position, bearer, 2,
                        slide);
     }
+}
+
+std::vector<std::shared_ptr<WheelsetTrackContact>> Vehicle::contacts() const {
+    std::vector<std::shared_ptr<WheelsetTrackContact>> out;
+    for (const VehicleWheelset& w : wheelsets_) out.push_back(w.contact);
+    return out;
+}
+
+double Vehicle::halfLength() const {
+    double half = 0.0;
+    for (const VehicleWheelset& w : wheelsets_) half = std::max(half, std::abs(w.offset));
+    return half;
 }
 
 SimTK::State Vehicle::initialState() const {

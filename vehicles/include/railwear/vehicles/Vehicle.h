@@ -48,9 +48,17 @@ struct VehicleSpring {
 class Vehicle {
 public:
     /// Builds on `system` (call system.realizeTopology() afterwards). The car body starts at
-    /// station `start` moving at `speed`.
+    /// station `start` moving at `speed`. `contacts` (optional, one per wheelset from the front)
+    /// are shared contact models on the same track — several runs of one configuration can
+    /// share their contact tables, which are read-only during integration.
     Vehicle(RailSystem& system, const VehicleDescription& description, std::shared_ptr<const Track> track,
-            const ContactModel& contact, double start, double speed);
+            const ContactModel& contact, double start, double speed,
+            std::vector<std::shared_ptr<WheelsetTrackContact>> contacts = {});
+
+    /// Wheelsets from the front, as built: their contact models, to be shared (see above).
+    std::vector<std::shared_ptr<WheelsetTrackContact>> contacts() const;
+    /// Half the distance between the outermost wheelsets [m].
+    double halfLength() const;
 
     /// The state at the start: static equilibrium, everything moving at the speed. Needs the
     /// system's topology realized.
@@ -89,6 +97,7 @@ private:
     std::vector<VehicleWheelset> wheelsets_;
     std::vector<VehicleSpring> springs_;
     std::vector<TrackFollower> followers_;  // carriers of inertial rails
+    std::vector<std::shared_ptr<WheelsetTrackContact>> given_;  // shared contact models, if any
 };
 
 }  // namespace railwear
