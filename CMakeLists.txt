@@ -34,6 +34,7 @@ add_subdirectory(plugin)
 add_subdirectory(track)
 add_subdirectory(wear)
 add_subdirectory(vehicles)
+add_subdirectory(evolution)
 add_subdirectory(examples)
 
 if(RAILWEAR_BUILD_TESTS)

@@ -12,8 +12,9 @@ add_executable(railwear
   GeometryCommand.cpp
   ParamsCommand.cpp
   SimulateCommand.cpp
+  WheelWearCommand.cpp
   TrackOptions.cpp
 )
-target_link_libraries(railwear PRIVATE railwear_cli RailWear::vehicles tinyxml2::tinyxml2)
+target_link_libraries(railwear PRIVATE railwear_cli RailWear::evolution tinyxml2::tinyxml2)
 railwear_numeric_target(railwear)
 install(TARGETS railwear RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

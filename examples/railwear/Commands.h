@@ -11,5 +11,6 @@ int runGeometry(const std::vector<std::string>& args);
 int runContact(const std::vector<std::string>& args);
 int runParams(const std::vector<std::string>& args);
 int runSimulate(const std::vector<std::string>& args);
+int runWheelWear(const std::vector<std::string>& args);
 
 }  // namespace railwear::cli

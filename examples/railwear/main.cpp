@@ -21,6 +21,7 @@ void usage() {
         "  contact    quasi-static wheel-rail contact cases (CSV on stdout)\n"
         "  params     wear control parameters of a wheel or rail profile (CSV on stdout)\n"
         "  simulate   a vehicle running along a track: time histories (CSV) and real-time factor\n"
+        "  wheel-wear the wheel profile wear evolution of a project\n"
         "run 'railwear <command> --help' for the options of a command\n",
         stderr);
 }
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
         {"contact", railwear::cli::runContact},
         {"params", railwear::cli::runParams},
         {"simulate", railwear::cli::runSimulate},
+        {"wheel-wear", railwear::cli::runWheelWear},
     };
     if (argc < 2 || commands.find(argv[1]) == commands.end()) {
         usage();

@@ -1,0 +1,87 @@
+#pragma once
+/// @file
+/// A wheel-wear project (the reference manual's Wear tab, section 16.1.1): the vehicle, the
+/// configurations that represent the network — each a track with its rails, irregularities and
+/// friction, a length S_i with the start of its wear section S_bi, and a set of speeds — with
+/// their weights α_i and β_ij, the wear parameters, the contact model, finish conditions and
+/// result options. Read from XML (format in the README); unknown elements and attributes and
+/// values out of range are errors with file and line.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "railwear/contact/WheelRailContact.h"
+#include "railwear/track/Irregularities.h"
+#include "railwear/track/Track.h"
+#include "railwear/track/TrackLayout.h"
+#include "railwear/vehicles/VehicleDescription.h"
+#include "railwear/wear/WearModel.h"
+
+namespace railwear {
+
+struct ConfigurationSpeed {
+    double speed = 0.0;   ///< v_ij [m/s]
+    double weight = 1.0;  ///< β_ij
+};
+
+struct WearConfiguration {
+    std::string name;
+    double weight = 1.0;         ///< α_i
+    double length = 0.0;         ///< S_i [m], where the run ends
+    double wearStart = 0.0;      ///< S_bi [m]
+    double trackLength = 0.0;    ///< of the track layout [m]: S_i unless a quick run ends early
+    std::vector<CurveParameters> curves;  ///< none: tangent
+    std::string railLeft = "R65", railRight = "R65";  ///< standard names, files, or R65-worn
+    TrackGauge gauge{1.520, 0.013, 1.0 / 20};
+    std::array<RailFriction, 2> friction;
+    std::string irregularities = "none";  ///< a spectrum name or "file"
+    std::string irregularityFile;
+    std::uint64_t seed = 1;
+    TrackModel trackModel = TrackModel::RigidRails;
+    std::vector<ConfigurationSpeed> speeds;
+    std::optional<std::string> identifierFile;  ///< "Identifiers: From file"
+};
+
+/// One finish condition: stop when a control parameter of any wheel crosses the limit.
+struct FinishCondition {
+    std::string parameter;  ///< Sd, Sh, qR, Tw, St, dSd, dSt
+    bool below = true;      ///< Sd <, qR <, St <; otherwise Sh >, Tw >, dSd >, dSt >
+    double limit = 0.0;     ///< [m]
+};
+
+struct WearSettings {
+    int iterations = 1;         ///< N_it
+    int steps = 1;              ///< N_ws
+    double mileage = 10e3;      ///< km_step [m]
+    double interval = 1e-3;     ///< h [m]
+    bool symmetricWheelsets = false;
+    bool symmetricWheels = false;
+    bool interruptOnDegeneration = false;
+    std::string model = "archard";
+    WearParameters parameters;
+};
+
+struct WheelWearProject {
+    std::string name, file;
+    std::string vehicleFile;
+    std::optional<std::string> vehicleIdentifiers;
+    std::vector<WearConfiguration> configurations;
+    WearSettings wear;
+    /// The quick setting (the README's default run): wear settings and wear-section length.
+    std::optional<WearSettings> quick;
+    std::optional<double> quickWearLength;
+    ContactModel contact;
+    std::vector<FinishCondition> finish;
+    int saveEvery = 1;
+    bool saveWearDepth = false;
+    int threads = 0;            ///< 0: all cores
+};
+
+/// @throws Error naming the file, line and field of bad data
+WheelWearProject readWheelWearProject(const std::string& path);
+
+/// The project as the quick setting runs it (wear settings and wear sections replaced).
+WheelWearProject quickProject(const WheelWearProject& project);
+
+}  // namespace railwear

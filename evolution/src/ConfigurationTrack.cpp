@@ -1,0 +1,69 @@
+#include "ConfigurationTrack.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "railwear/contact/StandardProfiles.h"
+#include "railwear/wear/ProfileWear.h"
+
+namespace railwear::detail {
+
+Profile syntheticWornR65() {
+    const Profile rail = makeR65();
+    // Worn volume per unit arc length along the profile for a unit section length: a Gaussian on
+    // the gauge corner (where the normal points 45° into the gauge side) and a broad one on the
+    // crown, sized for 3 mm and 0.5 mm depth.
+    double corner = 0.0, bestAngle = 1e9;
+    const double top = *rail.arcAtLateral(0.0);
+    for (double s = 0.0; s < top; s += 1e-4) {
+        const Eigen::Vector2d n = rail.normal(s);
+        const double angle = std::abs(std::atan2(n.y(), -n.x()) - M_PI / 4);
+        if (n.x() < 0.0 && angle < bestAngle) bestAngle = angle, corner = s;
+    }
+    WearHistogram h(rail.length(), 1e-3);
+    for (std::size_t i = 0; i < h.bins(); ++i) {
+        const double s = h.centre(i);
+        const double depth = 3e-3 * std::exp(-0.5 * std::pow((s - corner) / 5e-3, 2)) +
+                             0.5e-3 * std::exp(-0.5 * std::pow((s - top) / 15e-3, 2));
+        h.add(s, depth * h.width());
+    }
+    ProfileWearOptions o;
+    o.degeneration = DegenerationPolicy::RollBack;
+    Profile worn = wearRailProfile(rail, WearDistribution(h), 1.0, o).profile;
+    worn.setName("R65-worn (synthetic)");
+    return worn;
+}
+
+namespace {
+
+Profile railProfile(const std::string& name, const std::string& projectFile) {
+    if (name == "R65-worn") return syntheticWornR65();
+    const auto names = standardProfileNames();
+    if (std::find(names.begin(), names.end(), name) != names.end()) return standardProfile(name);
+    const std::filesystem::path p(name);
+    return loadProfile(p.is_absolute() ? name : (std::filesystem::path(projectFile).parent_path() / p).string(),
+                       ProfileKind::Rail);
+}
+
+}  // namespace
+
+std::shared_ptr<Track> configurationTrack(const WearConfiguration& c, const std::string& projectFile, double extra) {
+    const double length = std::max(c.trackLength, c.length) + extra;
+    // Cant heights turn into angles over the distance between the rail centres.
+    TrackLayout layout = TrackLayout::curves(c.curves, length, c.gauge.gauge + 0.07);
+    auto track = std::make_shared<Track>(Track{std::move(layout),
+                                               Rails{railProfile(c.railLeft, projectFile),
+                                                     railProfile(c.railRight, projectFile), c.gauge, c.friction},
+                                               {}, c.trackModel, {}});
+    if (c.irregularities == "file") {
+        track->irregularities = Irregularities::read(c.irregularityFile, 20.0);
+    } else if (c.irregularities != "none") {
+        IrregularityGeneration g;
+        g.length = length;
+        g.seed = c.seed;
+        track->irregularities = Irregularities::generate(IrregularitySpectrum::byName(c.irregularities), g);
+    }
+    return track;
+}
+
+}  // namespace railwear::detail

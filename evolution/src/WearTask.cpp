@@ -1,0 +1,101 @@
+#include "WearTask.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "railwear/contact/Error.h"
+
+namespace railwear::detail {
+namespace {
+
+constexpr double kAccuracy = 1e-4;  // as railwear simulate
+
+void write(std::ostringstream& out, const SimTK::Vector& v) {
+    out << v.size();
+    char buf[40];
+    for (int i = 0; i < v.size(); ++i) {
+        std::snprintf(buf, sizeof buf, " %a", v[i]);
+        out << buf;
+    }
+    out << "\n";
+}
+
+void read(std::istringstream& in, SimTK::Vector& v) {
+    int n = 0;
+    in >> n;
+    if (!in || n != v.size()) throw Error("the saved state does not fit this project (different model)");
+    for (int i = 0; i < n; ++i) {
+        std::string t;
+        in >> t;
+        v[i] = std::strtod(t.c_str(), nullptr);
+    }
+}
+
+}  // namespace
+
+WearTask::WearTask(std::string name, const VehicleDescription& vehicle, std::shared_ptr<const Track> track,
+                   const ContactModel& contact, std::vector<std::shared_ptr<WheelsetTrackContact>> contacts,
+                   const WearModel& model, double speed, double start, double interval, WearSection section)
+    : name_(std::move(name)), speed_(speed), start_(start) {
+    vehicle_ = std::make_unique<Vehicle>(system_, vehicle, std::move(track), contact, start, speed, std::move(contacts));
+    for (const VehicleWheelset& w : vehicle_->wheelsets()) {
+        recorders_.push_back(std::make_unique<WearRecorder>(w.force, model, model, 1e-3, section));
+        system_.system.addEventReporter(new ContactReporter(w.force, *recorders_.back(), interval));
+    }
+    system_.system.realizeTopology();
+    integrator_ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system_.system);
+    integrator_->setAccuracy(kAccuracy);
+    stepper_ = std::make_unique<SimTK::TimeStepper>(system_.system, *integrator_);
+    stepper_->initialize(vehicle_->initialState());
+}
+
+void WearTask::advanceTo(double station) {
+    const double t = (station - start_) / speed_;
+    if (t <= integrator_->getTime()) return;
+    try {
+        stepper_->stepTo(t);
+    } catch (const std::exception& e) {
+        const double at = integrator_->getTime();
+        char where[96];
+        std::snprintf(where, sizeof where, " stopped at t = %.4f s (car body at %.2f m): ", at, start_ + speed_ * at);
+        throw Error(name_ + where + e.what());
+    }
+}
+
+void WearTask::clearWear() {
+    for (std::size_t k = 0; k < recorders_.size(); ++k) recorders_[k]->reset(vehicle_->wheelsets()[k].force);
+}
+
+void WearTask::profilesChanged() {
+    SimTK::State state = integrator_->getState();
+    state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);
+    clearWear();
+    stepper_->initialize(state);
+}
+
+std::string WearTask::saveState() const {
+    const SimTK::State& s = integrator_->getState();
+    std::ostringstream out;
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%a\n", s.getTime());
+    out << buf;
+    write(out, s.getQ());
+    write(out, s.getU());
+    write(out, s.getZ());
+    return out.str();
+}
+
+void WearTask::restoreState(const std::string& text) {
+    SimTK::State s = integrator_->getState();
+    std::istringstream in(text);
+    std::string t;
+    in >> t;
+    s.setTime(std::strtod(t.c_str(), nullptr));
+    read(in, s.updQ());
+    read(in, s.updU());
+    read(in, s.updZ());
+    clearWear();
+    stepper_->initialize(s);
+}
+
+}  // namespace railwear::detail

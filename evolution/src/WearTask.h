@@ -1,0 +1,52 @@
+#pragma once
+// One (configuration, speed) run of a wheel-wear evolution: its own Simbody system with the
+// vehicle on the configuration's track, a WearRecorder per wheelset fed by ContactReporters,
+// and its integrator, advanced stretch by stretch (internal header).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "railwear/plugin/ContactReporter.h"
+#include "railwear/plugin/WearRecorder.h"
+#include "railwear/vehicles/Vehicle.h"
+
+namespace railwear::detail {
+
+class WearTask {
+public:
+    /// The vehicle starts at station `start` (car body) on `track` with the shared `contacts`.
+    /// `name` (configuration and speed) names the run in errors.
+    WearTask(std::string name, const VehicleDescription& vehicle, std::shared_ptr<const Track> track,
+             const ContactModel& contact, std::vector<std::shared_ptr<WheelsetTrackContact>> contacts,
+             const WearModel& model, double speed, double start, double interval, WearSection section);
+
+    /// Integrates until the car body reaches station s (at the constant speed).
+    void advanceTo(double station);
+    /// The wheel profiles changed (in the shared contacts): drop cached geometry, start the
+    /// histograms afresh on the new profiles, restart the integrator from the current state.
+    void profilesChanged();
+    /// Starts the histograms afresh (same profiles).
+    void clearWear();
+
+    const Vehicle& vehicle() const { return *vehicle_; }
+    const WearRecorder& recorder(std::size_t wheelset) const { return *recorders_[wheelset]; }
+    double speed() const { return speed_; }
+    double start() const { return start_; }
+
+    /// The integration state (time, q, u, z) as text, exactly (hexadecimal floating point).
+    std::string saveState() const;
+    /// Restores a state saved from a task built the same way. @throws Error if it does not fit
+    void restoreState(const std::string& text);
+
+private:
+    RailSystem system_;
+    std::unique_ptr<Vehicle> vehicle_;
+    std::vector<std::unique_ptr<WearRecorder>> recorders_;
+    std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator_;
+    std::unique_ptr<SimTK::TimeStepper> stepper_;
+    std::string name_;
+    double speed_, start_;
+};
+
+}  // namespace railwear::detail

@@ -1,0 +1,430 @@
+#include "railwear/evolution/WheelWearEvolution.h"
+
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "ConfigurationTrack.h"
+#include "WearTask.h"
+#include "railwear/contact/AtomicFile.h"
+#include "railwear/contact/Error.h"
+#include "railwear/contact/ProfileIO.h"
+#include "railwear/contact/StandardProfiles.h"
+#include "railwear/vehicles/VehicleFile.h"
+#include "railwear/wear/ControlParameters.h"
+#include "railwear/wear/ProfileWear.h"
+
+namespace railwear {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::WearTask;
+
+constexpr double kSampleInterval = 1e-3;  // wear sampling [s]
+constexpr const char* kStateFile = "state.rwstate";
+constexpr const char* kCsvHeader = "step,mileage_km,wheelset,side,Sd_mm,Sh_mm,qR_mm,Tw_mm,St_mm,dSd_mm,dSt_mm\n";
+
+double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+const char* sideName(int m) { return m == 0 ? "left" : "right"; }
+
+std::string stepName(int step) {
+    char b[32];
+    std::snprintf(b, sizeof b, "step-%06d", step);
+    return b;
+}
+
+// Profiles exactly, as hexadecimal floating point.
+void writeProfiles(std::ostringstream& out, const std::vector<Profile>& profiles) {
+    out << "profiles " << profiles.size() << "\n";
+    char b[80];
+    for (const Profile& p : profiles) {
+        out << p.points().size() << " " << (p.flangeBack() ? 1 : 0);
+        std::snprintf(b, sizeof b, " %a\n", p.flangeBack().value_or(0.0));
+        out << b;
+        for (const Eigen::Vector2d& q : p.points()) {
+            std::snprintf(b, sizeof b, "%a %a\n", q.x(), q.y());
+            out << b;
+        }
+    }
+}
+
+std::vector<Profile> readProfiles(std::istringstream& in, const std::vector<Profile>& like) {
+    std::string word;
+    std::size_t n = 0;
+    in >> word >> n;
+    if (word != "profiles" || n != like.size()) throw Error("the state file does not fit this project (profiles)");
+    std::vector<Profile> out;
+    for (std::size_t k = 0; k < n; ++k) {
+        std::size_t count = 0;
+        int hasBack = 0;
+        std::string back;
+        in >> count >> hasBack >> back;
+        std::vector<Eigen::Vector2d> pts(count);
+        for (auto& q : pts) {
+            std::string y, z;
+            in >> y >> z;
+            q = {std::strtod(y.c_str(), nullptr), std::strtod(z.c_str(), nullptr)};
+        }
+        Profile p(ProfileKind::Wheel, std::move(pts), like[k].name());
+        if (hasBack) p.setFlangeBack(std::strtod(back.c_str(), nullptr));
+        out.push_back(std::move(p));
+    }
+    return out;
+}
+
+// Everything a run needs, built from the project.
+struct Evolution {
+    const WheelWearProject& project;
+    EvolutionOptions options;
+    std::unique_ptr<WearModel> model;
+    VehicleDescription vehicle;
+    std::vector<std::shared_ptr<Track>> tracks;   // per configuration
+    std::vector<Profile> reference, current;      // per wheel: wheelset k, side m at 2k + m
+    std::vector<double> radiusAtZero;             // per wheel
+    std::vector<double> halfLength;               // per configuration: of the vehicle
+    int wheelsets = 4;
+    std::vector<std::vector<std::shared_ptr<WheelsetTrackContact>>> contacts;  // [configuration][wheelset]
+    std::vector<std::unique_ptr<WearTask>> tasks;
+    std::vector<std::pair<int, int>> taskIndex;   // (configuration, speed)
+    std::string csv = kCsvHeader, log;
+    std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+
+    Evolution(const WheelWearProject& p, const EvolutionOptions& o) : project(p), options(o) {
+        model = makeWearModel(p.wear.model, p.wear.parameters, p.file);
+        Identifiers ids;
+        if (p.vehicleIdentifiers) ids = readIdentifiers(*p.vehicleIdentifiers);
+        vehicle = readVehicle(p.vehicleFile, ids);
+        const WheelsetData& w = vehicle.wheelset;
+        const Profile left = loadWheel(w.profile), right = loadWheel(w.profileRight.value_or(w.profile));
+        const WheelsetDimensions dims{w.backToBack, 0.070, w.radius};
+        for (int k = 0; k < wheelsets; ++k)
+            for (const Profile* pr : {&left, &right}) {
+                reference.push_back(*pr);
+                radiusAtZero.push_back(mountWheel(*pr, dims).radiusAtZero);
+            }
+        current = reference;
+        if (p.wear.symmetricWheels && left.length() != right.length())
+            throw Error("symmetrical wear of the wheels of a wheelset needs the same profile on both wheels", p.file);
+        for (const WearConfiguration& c : p.configurations) {
+            const double half = 0.5 * vehicle.bogieCentres + 0.5 * bogieWheelbase();
+            halfLength.push_back(half);
+            if (c.wearStart < half + 5.0)
+                throw Error("configuration '" + c.name + "': the wear section must start at least " +
+                                std::to_string(half + 5.0) + " m in (half the vehicle and 5 m)", p.file, 0, "wear-start");
+            if (c.length - c.wearStart <= 2.0 * half)
+                throw Error("configuration '" + c.name + "': the wear section is shorter than the vehicle", p.file, 0, "length");
+            tracks.push_back(detail::configurationTrack(c, p.file, half + 20.0));
+        }
+        buildContacts();
+    }
+
+    Profile loadWheel(const std::string& name) const {
+        const auto names = standardProfileNames();
+        if (std::find(names.begin(), names.end(), name) != names.end()) return standardProfile(name);
+        const fs::path path(name);
+        return loadProfile(path.is_absolute() ? name : (fs::path(vehicle.file).parent_path() / path).string(), ProfileKind::Wheel);
+    }
+
+    double bogieWheelbase() const {
+        if (const auto* b = std::get_if<TwoAxleBogieData>(&vehicle.bogie)) return b->wheelbase;
+        return std::get<ThreePieceBogieData>(vehicle.bogie).wheelbase;
+    }
+
+    void buildContacts() {
+        const WheelsetData& w = vehicle.wheelset;
+        const WheelsetDimensions dims{w.backToBack, 0.070, w.radius};
+        contacts.assign(tracks.size(), {});
+        std::vector<std::pair<std::size_t, int>> jobs;
+        for (std::size_t i = 0; i < tracks.size(); ++i) {
+            contacts[i].resize(wheelsets);
+            for (int k = 0; k < wheelsets; ++k) jobs.emplace_back(i, k);
+        }
+        tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t n) {
+            const auto [i, k] = jobs[n];
+            contacts[i][k] = std::make_shared<WheelsetTrackContact>(tracks[i], current[2 * k], current[2 * k + 1], dims,
+                                                                     project.contact);
+        });
+    }
+
+    // Fresh runs from the start of every configuration with the current profiles.
+    void startIteration() {
+        tasks.clear();
+        taskIndex.clear();
+        for (std::size_t i = 0; i < project.configurations.size(); ++i)
+            for (std::size_t j = 0; j < project.configurations[i].speeds.size(); ++j) taskIndex.emplace_back(i, j);
+        tasks.resize(taskIndex.size());
+        tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t n) {
+            const auto [i, j] = taskIndex[n];
+            const WearConfiguration& c = project.configurations[i];
+            VehicleDescription v = vehicle;
+            if (c.identifierFile) v = readVehicle(project.vehicleFile, readIdentifiers(*c.identifierFile));
+            char name[160];
+            std::snprintf(name, sizeof name, "%s at %.0f km/h", c.name.c_str(), 3.6 * c.speeds[j].speed);
+            tasks[n] = std::make_unique<WearTask>(name, v, tracks[i], project.contact, contacts[i], *model,
+                                                  c.speeds[j].speed, halfLength[i] + 5.0, kSampleInterval,
+                                                  WearSection{c.wearStart, c.length});
+        });
+    }
+
+    double stepLength(std::size_t i) const {
+        const WearConfiguration& c = project.configurations[i];
+        return (c.length - c.wearStart - 2.0 * halfLength[i]) / project.wear.steps;
+    }
+    // Car body station at the start of wear step k of configuration i.
+    double stepStart(std::size_t i, int k) const {
+        return project.configurations[i].wearStart + halfLength[i] + k * stepLength(i);
+    }
+
+    void runStep(int k) {
+        tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t n) {
+            tasks[n]->advanceTo(stepStart(taskIndex[n].first, k + 1));
+        });
+    }
+
+    // Eq. 16.11, 16.13–16.15: the weighted, scaled, symmetrised histogram of every wheel.
+    std::vector<WearHistogram> combine() const {
+        std::vector<WearHistogram> h;
+        for (int k = 0; k < wheelsets; ++k)
+            for (int m = 0; m < 2; ++m) h.emplace_back(current[2 * k + m].length(), project.wear.interval);
+        for (std::size_t n = 0; n < tasks.size(); ++n) {  // fixed order: bit-identical for any thread count
+            const auto [i, j] = taskIndex[n];
+            const WearConfiguration& c = project.configurations[i];
+            const double weight = c.weight * c.speeds[j].weight * project.wear.mileage / stepLength(i);
+            for (int k = 0; k < wheelsets; ++k)
+                for (int m = 0; m < 2; ++m) h[2 * k + m].add(tasks[n]->recorder(k).wheel(static_cast<Side>(m)), weight);
+        }
+        if (project.wear.symmetricWheels)
+            for (int k = 0; k < wheelsets; ++k) average(h[2 * k], h[2 * k + 1]);
+        if (project.wear.symmetricWheelsets)
+            for (int k = 0; k < wheelsets / 2; ++k)
+                for (int m = 0; m < 2; ++m) average(h[2 * k + m], h[2 * (wheelsets - 1 - k) + m]);
+        return h;
+    }
+
+    static void average(WearHistogram& a, WearHistogram& b) {
+        WearHistogram sum = a;
+        sum.add(b, 1.0);
+        sum.scale(0.5);
+        a = sum;
+        b = sum;
+    }
+
+    // Eq. 16.16–16.17 for every wheel; returns the largest depth.
+    double update(const std::vector<WearHistogram>& h, int step) {
+        ProfileWearOptions o;
+        o.degeneration = project.wear.interruptOnDegeneration ? DegenerationPolicy::Stop : DegenerationPolicy::RollBack;
+        std::vector<std::string> depthRows;
+        double deepest = 0.0;
+        std::vector<Profile> next = current;
+        for (std::size_t w = 0; w < current.size(); ++w) {
+            const WornProfile worn = wearWheelProfile(current[w], WearDistribution(h[w]), radiusAtZero[w], o);
+            deepest = std::max(deepest, worn.maxDepth);
+            if (!worn.rolledBack.empty())
+                log += "step " + std::to_string(step) + ": wheelset " + std::to_string(w / 2 + 1) + " " + sideName(w % 2) +
+                       ": degenerated section rolled back (" + std::to_string(worn.rolledBackVolume * 1e9) + " mm^3)\n";
+            next[w] = worn.profile;
+            next[w].setName(reference[w].name());
+        }
+        current = std::move(next);
+        tbb::parallel_for(std::size_t(0), contacts.size() * wheelsets, [&](std::size_t n) {
+            const std::size_t i = n / wheelsets, k = n % wheelsets;
+            contacts[i][k]->setWheelProfiles(current[2 * k], current[2 * k + 1]);
+        });
+        for (auto& t : tasks) t->profilesChanged();
+        return deepest;
+    }
+
+    std::vector<WheelControlParameters> parameters() const {
+        std::vector<WheelControlParameters> out;
+        for (std::size_t w = 0; w < current.size(); ++w) out.push_back(wheelControlParameters(current[w], &reference[w]));
+        return out;
+    }
+
+    void record(int step, const std::vector<WheelControlParameters>& p) {
+        char b[256];
+        for (std::size_t w = 0; w < p.size(); ++w) {
+            std::snprintf(b, sizeof b, "%d,%.3f,%zu,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", step,
+                          step * project.wear.mileage * 1e-3, w / 2 + 1, sideName(w % 2), 1e3 * p[w].Sd, 1e3 * p[w].Sh,
+                          1e3 * p[w].qR, 1e3 * p[w].Tw.value_or(0.0), 1e3 * p[w].St, 1e3 * p[w].dSd.value_or(0.0),
+                          1e3 * p[w].dSt.value_or(0.0));
+            csv += b;
+        }
+        const fs::path out(options.out);
+        writeFileAtomically((out / "control-parameters.csv").string(), csv);
+        const fs::path dir = out / "profiles" / stepName(step);
+        fs::create_directories(dir);
+        for (std::size_t w = 0; w < current.size(); ++w)
+            writeProfile((dir / ("ws" + std::to_string(w / 2 + 1) + "-" + sideName(w % 2) + ".prf")).string(), current[w]);
+        writeFileAtomically((out / "run.log").string(), log);
+    }
+
+    void writeDepth(int step, const std::vector<Profile>& before) {
+        const fs::path dir = fs::path(options.out) / "wear-depth";
+        fs::create_directories(dir);
+        std::string text = "wheel,arc_mm,step_depth_mm,total_depth_mm\n";
+        char b[128];
+        for (std::size_t w = 0; w < current.size(); ++w)
+            for (double s = 0.0; s <= reference[w].length(); s += 0.5e-3) {
+                const Eigen::Vector2d p = reference[w].position(s), n = reference[w].normal(s);
+                // Depth along the new profile's normal down to a profile: the distance to it.
+                auto depthTo = [&](const Profile& q) {
+                    const auto a = q.arcAtLateral(p.x());
+                    return a ? (p - q.position(*a)).dot(n) : 0.0;
+                };
+                std::snprintf(b, sizeof b, "ws%zu-%s,%.3f,%.6f,%.6f\n", w / 2 + 1, sideName(w % 2), 1e3 * s,
+                              1e3 * (depthTo(current[w]) - depthTo(before[w])), 1e3 * depthTo(current[w]));
+                text += b;
+            }
+        writeFileAtomically((dir / (stepName(step) + ".csv")).string(), text);
+    }
+
+    std::optional<std::string> finished(const std::vector<WheelControlParameters>& p) const {
+        for (const FinishCondition& f : project.finish)
+            for (std::size_t w = 0; w < p.size(); ++w) {
+                const double v = f.parameter == "Sd" ? p[w].Sd : f.parameter == "Sh" ? p[w].Sh : f.parameter == "qR" ? p[w].qR
+                               : f.parameter == "St" ? p[w].St : f.parameter == "Tw" ? *p[w].Tw : f.parameter == "dSd" ? *p[w].dSd
+                                                                                                   : *p[w].dSt;
+                if (f.below ? v < f.limit : v > f.limit) {
+                    char b[160];
+                    std::snprintf(b, sizeof b, "%s %s %.3f mm on wheelset %zu %s (%.3f mm)", f.parameter.c_str(),
+                                  f.below ? "<" : ">", 1e3 * f.limit, w / 2 + 1, sideName(w % 2), 1e3 * v);
+                    return std::string(b);
+                }
+            }
+        return std::nullopt;
+    }
+
+    void saveState(int iteration, int step, int global) const {
+        std::ostringstream out;
+        out << "railwear-wheel-wear-state 1\n" << iteration << " " << step << " " << global << "\n";
+        out << csv.size() << "\n" << csv;
+        writeProfiles(out, current);
+        out << "tasks " << tasks.size() << "\n";
+        for (const auto& t : tasks) out << t->saveState();
+        writeFileAtomically((fs::path(options.out) / kStateFile).string(), out.str());
+    }
+
+    // Restores profiles, tables, the CSV so far and the runs; returns (iteration, step, global).
+    std::array<int, 3> loadState() {
+        const std::string path = (fs::path(options.out) / kStateFile).string();
+        std::ifstream f(path);
+        if (!f) throw Error("nothing to continue: no " + std::string(kStateFile) + " in the results directory", path);
+        std::stringstream whole;
+        whole << f.rdbuf();
+        std::istringstream in(whole.str());
+        std::string magic;
+        int version = 0;
+        std::array<int, 3> at{};
+        std::size_t csvSize = 0;
+        in >> magic >> version >> at[0] >> at[1] >> at[2] >> csvSize;
+        if (magic != "railwear-wheel-wear-state" || version != 1) throw Error("not a RailWear state file", path);
+        in.get();
+        csv.assign(csvSize, '\0');
+        in.read(csv.data(), static_cast<std::streamsize>(csvSize));
+        current = readProfiles(in, reference);
+        buildContacts();
+        startIteration();
+        std::string word;
+        std::size_t count = 0;
+        in >> word >> count;
+        if (word != "tasks" || count != tasks.size()) throw Error("the state file does not fit this project (tasks)", path);
+        std::string line;
+        std::getline(in, line);
+        for (auto& t : tasks) {
+            std::string text, l;
+            for (int row = 0; row < 4 && std::getline(in, l); ++row) text += l + "\n";
+            t->restoreState(text);
+        }
+        return at;
+    }
+
+    void progress(int global, int total, int iteration, const WheelControlParameters& p) const {
+        if (options.quiet) return;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        const double eta = global > 0 ? elapsed / global * (total - global) : 0.0;
+        const int width = 30, filled = total > 0 ? width * global / total : width;
+        std::fprintf(stderr, "\r[%s%s] step %d/%d it %d/%d %.0f km ETA %d:%02d Sd %.2f Sh %.2f qR %.2f ",
+                     std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), global, total,
+                     iteration + 1, project.wear.iterations, global * project.wear.mileage * 1e-3,
+                     static_cast<int>(eta) / 60, static_cast<int>(eta) % 60, 1e3 * p.Sd, 1e3 * p.Sh, 1e3 * p.qR);
+        std::fflush(stderr);
+    }
+};
+
+}  // namespace
+
+EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOptions& options) {
+    const int threads = options.threads > 0 ? options.threads
+                      : project.threads > 0 ? project.threads
+                                            : tbb::info::default_concurrency();
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    fs::create_directories(options.out);
+    Evolution e(project, options);
+    const int total = project.wear.iterations * project.wear.steps;
+    int firstIteration = 0, firstStep = 0, global = 0;
+    if (options.resume) {
+        const auto at = e.loadState();
+        firstIteration = at[0], firstStep = at[1], global = at[2];
+        e.log += "continued at step " + std::to_string(global) + "\n";
+    } else {
+        e.record(0, e.parameters());
+    }
+    EvolutionResult result;
+    result.stopReason = "done";
+    for (int it = firstIteration; it < project.wear.iterations; ++it) {
+        if (!(options.resume && it == firstIteration)) {
+            e.startIteration();
+            tbb::parallel_for(std::size_t(0), e.tasks.size(), [&](std::size_t n) {
+                e.tasks[n]->advanceTo(e.stepStart(e.taskIndex[n].first, 0));
+                e.tasks[n]->clearWear();  // no wear before the whole vehicle is in the section
+            });
+        }
+        for (int k = (options.resume && it == firstIteration) ? firstStep : 0; k < project.wear.steps; ++k) {
+            const auto t0 = std::chrono::steady_clock::now();
+            e.runStep(k);
+            const auto t1 = std::chrono::steady_clock::now();
+            const std::vector<Profile> before = e.current;
+            const double depth = e.update(e.combine(), global + 1);
+            const auto t2 = std::chrono::steady_clock::now();
+            ++global;
+            const auto p = e.parameters();
+            char b[160];
+            std::snprintf(b, sizeof b, "step %d (iteration %d, wear step %d): largest depth %.4f mm; runs %.2f s, update %.2f s\n",
+                          global, it + 1, k + 1, 1e3 * depth, seconds(t1 - t0), seconds(t2 - t1));
+            e.log += b;
+            const bool last = global == total;
+            const auto stop = e.finished(p);
+            if (global % project.saveEvery == 0 || last || stop) {
+                e.record(global, p);
+                if (project.saveWearDepth) e.writeDepth(global, before);
+                e.saveState(k + 1 == project.wear.steps ? it + 1 : it, (k + 1) % project.wear.steps, global);
+            }
+            e.progress(global, total, it, p.front());
+            if (stop) {
+                result.stopReason = "finish condition: " + *stop;
+                e.log += result.stopReason + "\n";
+                writeFileAtomically((fs::path(options.out) / "run.log").string(), e.log);
+                it = project.wear.iterations;
+                break;
+            }
+        }
+    }
+    if (!options.quiet) std::fprintf(stderr, "\n");
+    result.steps = global;
+    result.mileage = global * project.wear.mileage;
+    result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - e.started).count();
+    e.log += "stopped: " + result.stopReason + "\n";
+    writeFileAtomically((fs::path(options.out) / "run.log").string(), e.log);
+    return result;
+}
+
+}  // namespace railwear
