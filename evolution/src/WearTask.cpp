@@ -66,14 +66,7 @@ void WearTask::clearWear() {
     for (std::size_t k = 0; k < recorders_.size(); ++k) recorders_[k]->reset(vehicle_->wheelsets()[k].force);
 }
 
-void WearTask::profilesChanged() {
-    SimTK::State state = integrator_->getState();
-    state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);
-    clearWear();
-    stepper_->initialize(state);
-}
-
-std::string WearTask::saveState() const {
+std::string WearTask::state() const {
     const SimTK::State& s = integrator_->getState();
     std::ostringstream out;
     char buf[40];
@@ -85,7 +78,7 @@ std::string WearTask::saveState() const {
     return out.str();
 }
 
-void WearTask::restoreState(const std::string& text) {
+void WearTask::restore(const std::string& text) {
     SimTK::State s = integrator_->getState();
     std::istringstream in(text);
     std::string t;

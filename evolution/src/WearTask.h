@@ -23,9 +23,6 @@ public:
 
     /// Integrates until the car body reaches station s (at the constant speed).
     void advanceTo(double station);
-    /// The wheel profiles changed (in the shared contacts): drop cached geometry, start the
-    /// histograms afresh on the new profiles, restart the integrator from the current state.
-    void profilesChanged();
     /// Starts the histograms afresh (same profiles).
     void clearWear();
 
@@ -35,9 +32,11 @@ public:
     double start() const { return start_; }
 
     /// The integration state (time, q, u, z) as text, exactly (hexadecimal floating point).
-    std::string saveState() const;
-    /// Restores a state saved from a task built the same way. @throws Error if it does not fit
-    void restoreState(const std::string& text);
+    std::string state() const;
+    /// Goes on from a state() of a task built the same way, with fresh histograms (a fresh task
+    /// restored takes the same steps as the task the state came from would, were it rebuilt).
+    /// @throws Error if it does not fit
+    void restore(const std::string& text);
 
 private:
     RailSystem system_;

@@ -95,6 +95,7 @@ struct Evolution {
     std::vector<std::vector<std::shared_ptr<WheelsetTrackContact>>> contacts;  // [configuration][wheelset]
     std::vector<std::unique_ptr<WearTask>> tasks;
     std::vector<std::pair<int, int>> taskIndex;   // (configuration, speed)
+    std::vector<std::string> boundary;            // per task: its state at the last wear step
     std::string csv = kCsvHeader, log;
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
@@ -150,28 +151,44 @@ struct Evolution {
         }
         tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t n) {
             const auto [i, k] = jobs[n];
-            contacts[i][k] = std::make_shared<WheelsetTrackContact>(tracks[i], current[2 * k], current[2 * k + 1], dims,
-                                                                     project.contact);
+            // Mounted as new, whatever the current wear: a worn profile keeps the new one's mounting.
+            contacts[i][k] = std::make_shared<WheelsetTrackContact>(tracks[i], reference[2 * k], reference[2 * k + 1],
+                                                                     dims, project.contact);
+            if (current[2 * k].points() != reference[2 * k].points() ||
+                current[2 * k + 1].points() != reference[2 * k + 1].points())
+                contacts[i][k]->setWheelProfiles(current[2 * k], current[2 * k + 1]);
         });
     }
 
     // Fresh runs from the start of every configuration with the current profiles.
     void startIteration() {
-        tasks.clear();
         taskIndex.clear();
         for (std::size_t i = 0; i < project.configurations.size(); ++i)
             for (std::size_t j = 0; j < project.configurations[i].speeds.size(); ++j) taskIndex.emplace_back(i, j);
         tasks.resize(taskIndex.size());
+        tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t n) { tasks[n] = makeTask(n); });
+    }
+
+    std::unique_ptr<WearTask> makeTask(std::size_t n) const {
+        const auto [i, j] = taskIndex[n];
+        const WearConfiguration& c = project.configurations[i];
+        VehicleDescription v = vehicle;
+        if (c.identifierFile) v = readVehicle(project.vehicleFile, readIdentifiers(*c.identifierFile));
+        char name[160];
+        std::snprintf(name, sizeof name, "%s at %.0f km/h", c.name.c_str(), 3.6 * c.speeds[j].speed);
+        return std::make_unique<WearTask>(name, v, tracks[i], project.contact, contacts[i], *model, c.speeds[j].speed,
+                                          halfLength[i] + 5.0, kSampleInterval, WearSection{c.wearStart, c.length});
+    }
+
+    // Every task goes on from the state it reached, rebuilt afresh on the new profiles: a run
+    // continued from the state file then takes the very same steps as one that went on (a
+    // System keeps guesses and an integrator its step-size history).
+    void restartTasks() {
+        boundary.resize(tasks.size());
         tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t n) {
-            const auto [i, j] = taskIndex[n];
-            const WearConfiguration& c = project.configurations[i];
-            VehicleDescription v = vehicle;
-            if (c.identifierFile) v = readVehicle(project.vehicleFile, readIdentifiers(*c.identifierFile));
-            char name[160];
-            std::snprintf(name, sizeof name, "%s at %.0f km/h", c.name.c_str(), 3.6 * c.speeds[j].speed);
-            tasks[n] = std::make_unique<WearTask>(name, v, tracks[i], project.contact, contacts[i], *model,
-                                                  c.speeds[j].speed, halfLength[i] + 5.0, kSampleInterval,
-                                                  WearSection{c.wearStart, c.length});
+            boundary[n] = tasks[n]->state();
+            tasks[n] = makeTask(n);
+            tasks[n]->restore(boundary[n]);
         });
     }
 
@@ -239,7 +256,7 @@ struct Evolution {
             const std::size_t i = n / wheelsets, k = n % wheelsets;
             contacts[i][k]->setWheelProfiles(current[2 * k], current[2 * k + 1]);
         });
-        for (auto& t : tasks) t->profilesChanged();
+        restartTasks();
         return deepest;
     }
 
@@ -309,7 +326,7 @@ struct Evolution {
         out << csv.size() << "\n" << csv;
         writeProfiles(out, current);
         out << "tasks " << tasks.size() << "\n";
-        for (const auto& t : tasks) out << t->saveState();
+        for (const std::string& b : boundary) out << b;
         writeFileAtomically((fs::path(options.out) / kStateFile).string(), out.str());
     }
 
@@ -339,11 +356,10 @@ struct Evolution {
         if (word != "tasks" || count != tasks.size()) throw Error("the state file does not fit this project (tasks)", path);
         std::string line;
         std::getline(in, line);
-        for (auto& t : tasks) {
-            std::string text, l;
-            for (int row = 0; row < 4 && std::getline(in, l); ++row) text += l + "\n";
-            t->restoreState(text);
-        }
+        boundary.assign(tasks.size(), {});
+        for (std::string& b : boundary)
+            for (int row = 0; row < 4 && std::getline(in, line); ++row) b += line + "\n";
+        tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t n) { tasks[n]->restore(boundary[n]); });
         return at;
     }
 
@@ -380,15 +396,17 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
     }
     EvolutionResult result;
     result.stopReason = "done";
+    // A run continued at the start of an iteration starts it afresh, as an uninterrupted run does.
+    const bool midIteration = options.resume && firstStep > 0;
     for (int it = firstIteration; it < project.wear.iterations; ++it) {
-        if (!(options.resume && it == firstIteration)) {
+        if (!(midIteration && it == firstIteration)) {
             e.startIteration();
             tbb::parallel_for(std::size_t(0), e.tasks.size(), [&](std::size_t n) {
                 e.tasks[n]->advanceTo(e.stepStart(e.taskIndex[n].first, 0));
                 e.tasks[n]->clearWear();  // no wear before the whole vehicle is in the section
             });
         }
-        for (int k = (options.resume && it == firstIteration) ? firstStep : 0; k < project.wear.steps; ++k) {
+        for (int k = (midIteration && it == firstIteration) ? firstStep : 0; k < project.wear.steps; ++k) {
             const auto t0 = std::chrono::steady_clock::now();
             e.runStep(k);
             const auto t1 = std::chrono::steady_clock::now();
