@@ -3,9 +3,11 @@
 # → vehicles → evolution.
 railwear_add_library(railwear_evolution evolution
   src/ConfigurationTrack.cpp
+  src/SvgPlot.cpp
   src/WearTask.cpp
   src/WheelWearEvolution.cpp
   src/WheelWearProject.cpp
+  src/WheelWearReport.cpp
 )
 target_link_libraries(railwear_evolution PUBLIC RailWear::vehicles TBB::tbb)
 railwear_simbody_target(railwear_evolution)

@@ -13,6 +13,7 @@ add_executable(railwear
   ParamsCommand.cpp
   SimulateCommand.cpp
   WheelWearCommand.cpp
+  ReportCommand.cpp
   TrackOptions.cpp
 )
 target_link_libraries(railwear PRIVATE railwear_cli RailWear::evolution tinyxml2::tinyxml2)

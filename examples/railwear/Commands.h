@@ -12,5 +12,6 @@ int runContact(const std::vector<std::string>& args);
 int runParams(const std::vector<std::string>& args);
 int runSimulate(const std::vector<std::string>& args);
 int runWheelWear(const std::vector<std::string>& args);
+int runReport(const std::vector<std::string>& args);
 
 }  // namespace railwear::cli

@@ -22,6 +22,7 @@ void usage() {
         "  params     wear control parameters of a wheel or rail profile (CSV on stdout)\n"
         "  simulate   a vehicle running along a track: time histories (CSV) and real-time factor\n"
         "  wheel-wear the wheel profile wear evolution of a project\n"
+        "  report     the HTML report of a wheel-wear results directory\n"
         "run 'railwear <command> --help' for the options of a command\n",
         stderr);
 }
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
         {"params", railwear::cli::runParams},
         {"simulate", railwear::cli::runSimulate},
         {"wheel-wear", railwear::cli::runWheelWear},
+        {"report", railwear::cli::runReport},
     };
     if (argc < 2 || commands.find(argv[1]) == commands.end()) {
         usage();

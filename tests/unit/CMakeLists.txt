@@ -19,5 +19,5 @@ railwear_add_test(test_friction_damper SIMBODY SOURCES FrictionDamperTest.cpp LI
 railwear_add_test(test_suspension_elements SIMBODY SOURCES SuspensionElementTest.cpp LIBRARIES RailWear::vehicles)
 railwear_add_test(test_vehicles SIMBODY SOURCES VehicleTest.cpp LIBRARIES RailWear::vehicles)
 target_compile_definitions(test_vehicles PRIVATE RAILWEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-railwear_add_test(test_wheel_wear_evolution SIMBODY SOURCES WheelWearEvolutionTest.cpp LIBRARIES RailWear::evolution)
+railwear_add_test(test_wheel_wear_evolution SIMBODY SOURCES WheelWearEvolutionTest.cpp LIBRARIES RailWear::evolution tinyxml2::tinyxml2)
 target_compile_definitions(test_wheel_wear_evolution PRIVATE RAILWEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -15,6 +15,9 @@
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
 #include "railwear/evolution/WheelWearEvolution.h"
+#include "railwear/evolution/WheelWearReport.h"
+
+#include <tinyxml2.h>
 
 namespace railwear {
 namespace {
@@ -218,6 +221,32 @@ TEST_F(CurveRun, FinishConditionStopsAtTheStepItIsMetAndContinueCompletesTheRun)
     EXPECT_EQ(read(scratch() / "curve-1/control-parameters.csv"), read(scratch() / "curve-c/control-parameters.csv"));
     EXPECT_EQ(read(scratch() / "curve-1/profiles/step-000004/ws1-left.prf"),
               read(scratch() / "curve-c/profiles/step-000004/ws1-left.prf"));
+}
+
+TEST_F(CurveRun, ReportDrawsProfilesWearDepthAndParameters) {
+    const std::string page = read(writeWheelWearReport((scratch() / "curve-1").string()));
+    // Every plot is well-formed SVG: profiles and flange close-up per wheelset, wear depth per
+    // wheelset, Sd/Sh/qR/Tw against mileage.
+    int plots = 0;
+    for (std::size_t at = page.find("<svg"); at != std::string::npos; at = page.find("<svg", at + 1), ++plots) {
+        const std::string svg = page.substr(at, page.find("</svg>", at) + 6 - at);
+        tinyxml2::XMLDocument doc;
+        EXPECT_EQ(doc.Parse(svg.c_str()), tinyxml2::XML_SUCCESS) << "plot " << plots;
+    }
+    EXPECT_EQ(plots, 4 * 3 + 4);
+    for (const char* title : {"Wheelset 1: flange", "accumulated wear depth", "Sd [mm]", "qR [mm]", "Tw [mm]"})
+        EXPECT_NE(page.find(title), std::string::npos) << title;
+
+    // Rendered by a browser where one is installed (apt-get install chromium).
+    if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "no /usr/bin/chromium: the page was not rendered";
+    const fs::path png = scratch() / "report.png";
+    const std::string command = "/usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+                                "--disable-background-networking --disable-component-update --disable-sync "
+                                "--user-data-dir=" + (scratch() / "chromium").string() +
+                                " --window-size=1400,2000 --screenshot=" + png.string() + " file://" +
+                                (scratch() / "curve-1/report.html").string() + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    EXPECT_GT(fs::file_size(png), 20000u);  // a blank page is a few kB
 }
 
 TEST(WheelWearEvolution, ContinueWithoutStateIsAClearError) {
