@@ -2,7 +2,9 @@
 
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
+#include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
 
 #include <chrono>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <numeric>
 #include <sstream>
 
 #include "ConfigurationTrack.h"
@@ -166,7 +169,27 @@ struct Evolution {
         for (std::size_t i = 0; i < project.configurations.size(); ++i)
             for (std::size_t j = 0; j < project.configurations[i].speeds.size(); ++j) taskIndex.emplace_back(i, j);
         tasks.resize(taskIndex.size());
-        tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t n) { tasks[n] = makeTask(n); });
+        forEachTask([&](std::size_t n) { tasks[n] = makeTask(n); });
+    }
+
+    // f(n) for every task, the slowest (longest simulated time per metre) first and each on its
+    // own, so that two threads are not left waiting on one long run.
+    template <class F>
+    void forEachTask(F&& f) const {
+        std::vector<std::size_t> order(taskIndex.size());
+        std::iota(order.begin(), order.end(), std::size_t(0));
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return secondsPerMetre(a) > secondsPerMetre(b);
+        });
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 1),
+                          [&](const tbb::blocked_range<std::size_t>& r) {
+                              for (std::size_t k = r.begin(); k != r.end(); ++k) f(order[k]);
+                          },
+                          tbb::simple_partitioner());
+    }
+    double secondsPerMetre(std::size_t n) const {
+        const auto [i, j] = taskIndex[n];
+        return 1.0 / project.configurations[i].speeds[j].speed;
     }
 
     std::unique_ptr<WearTask> makeTask(std::size_t n) const {
@@ -185,7 +208,7 @@ struct Evolution {
     // System keeps guesses and an integrator its step-size history).
     void restartTasks() {
         boundary.resize(tasks.size());
-        tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t n) {
+        forEachTask([&](std::size_t n) {
             boundary[n] = tasks[n]->state();
             tasks[n] = makeTask(n);
             tasks[n]->restore(boundary[n]);
@@ -202,7 +225,7 @@ struct Evolution {
     }
 
     void runStep(int k) {
-        tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t n) {
+        forEachTask([&](std::size_t n) {
             tasks[n]->advanceTo(stepStart(taskIndex[n].first, k + 1));
         });
     }
@@ -359,7 +382,7 @@ struct Evolution {
         boundary.assign(tasks.size(), {});
         for (std::string& b : boundary)
             for (int row = 0; row < 4 && std::getline(in, line); ++row) b += line + "\n";
-        tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t n) { tasks[n]->restore(boundary[n]); });
+        forEachTask([&](std::size_t n) { tasks[n]->restore(boundary[n]); });
         return at;
     }
 
@@ -401,7 +424,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
     for (int it = firstIteration; it < project.wear.iterations; ++it) {
         if (!(midIteration && it == firstIteration)) {
             e.startIteration();
-            tbb::parallel_for(std::size_t(0), e.tasks.size(), [&](std::size_t n) {
+            e.forEachTask([&](std::size_t n) {
                 e.tasks[n]->advanceTo(e.stepStart(e.taskIndex[n].first, 0));
                 e.tasks[n]->clearWear();  // no wear before the whole vehicle is in the section
             });
