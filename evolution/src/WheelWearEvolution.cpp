@@ -143,15 +143,24 @@ struct Evolution {
         return std::get<ThreePieceBogieData>(vehicle.bogie).wheelbase;
     }
 
+    // The wheelset whose contact table wheelset k uses: with symmetrical wear of the wheelsets
+    // the first and last (second and last but one, …) wear alike, so they share one table.
+    int tableOwner(int k) const { return project.wear.symmetricWheelsets ? std::min(k, wheelsets - 1 - k) : k; }
+
+    // (configuration, wheelset) of every table of its own.
+    std::vector<std::pair<std::size_t, int>> ownTables() const {
+        std::vector<std::pair<std::size_t, int>> out;
+        for (std::size_t i = 0; i < tracks.size(); ++i)
+            for (int k = 0; k < wheelsets; ++k)
+                if (tableOwner(k) == k) out.emplace_back(i, k);
+        return out;
+    }
+
     void buildContacts() {
         const WheelsetData& w = vehicle.wheelset;
         const WheelsetDimensions dims{w.backToBack, 0.070, w.radius};
-        contacts.assign(tracks.size(), {});
-        std::vector<std::pair<std::size_t, int>> jobs;
-        for (std::size_t i = 0; i < tracks.size(); ++i) {
-            contacts[i].resize(wheelsets);
-            for (int k = 0; k < wheelsets; ++k) jobs.emplace_back(i, k);
-        }
+        contacts.assign(tracks.size(), std::vector<std::shared_ptr<WheelsetTrackContact>>(wheelsets));
+        const auto jobs = ownTables();
         tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t n) {
             const auto [i, k] = jobs[n];
             // Mounted as new, whatever the current wear: a worn profile keeps the new one's mounting.
@@ -161,6 +170,8 @@ struct Evolution {
                 current[2 * k + 1].points() != reference[2 * k + 1].points())
                 contacts[i][k]->setWheelProfiles(current[2 * k], current[2 * k + 1]);
         });
+        for (auto& c : contacts)
+            for (int k = 0; k < wheelsets; ++k) c[k] = c[tableOwner(k)];
     }
 
     // Fresh runs from the start of every configuration with the current profiles.
@@ -275,8 +286,9 @@ struct Evolution {
             next[w].setName(reference[w].name());
         }
         current = std::move(next);
-        tbb::parallel_for(std::size_t(0), contacts.size() * wheelsets, [&](std::size_t n) {
-            const std::size_t i = n / wheelsets, k = n % wheelsets;
+        const auto jobs = ownTables();
+        tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t n) {
+            const auto [i, k] = jobs[n];
             contacts[i][k]->setWheelProfiles(current[2 * k], current[2 * k + 1]);
         });
         restartTasks();
