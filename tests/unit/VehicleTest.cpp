@@ -40,6 +40,27 @@ std::vector<double> column(const std::string& csv, const std::string& name) {
     return out;
 }
 
+// The vehicle in the R = 350 m curve to the left with 100 mm cant at 50 km/h (the reference
+// manual's third configuration).
+RunResult runInR350(const std::string& file) {
+    RunSettings run;
+    run.length = 260.0;
+    run.speed = 50.0 / 3.6;
+    run.radius = 350.0;
+    run.cant = 0.1;
+    return runVehicle(readVehicle(vehicleFile(file)), run);
+}
+
+// The mean of a column over the circular arc (stations 160–200 m) of runInR350.
+double meanInArc(const RunResult& r, const std::string& name) {
+    const std::vector<double> s = column(r.csv, "s_m"), v = column(r.csv, name);
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+        if (s[i] > 160.0 && s[i] < 200.0) sum += v[i], ++n;
+    return sum / n;
+}
+
 double staticDeflection(const Vehicle& v, const std::string& spring) {
     for (const VehicleSpring& s : v.springs())
         if (s.name == spring) return s.staticDeflection;
@@ -128,23 +149,9 @@ TEST(Vehicle, LeadingOuterWheelFlangesInATightCurve) {
     // bogie does not flange. (The leading inner wheel's creep force, saturated near μQ, pushes
     // the inner rail outwards about as hard: the stiff primary yaw suspension keeps the angle of
     // attack large.)
-    const VehicleDescription d = readVehicle(vehicleFile("manchester-benchmark.xml"));
-    RunSettings run;
-    run.length = 260.0;
-    run.speed = 50.0 / 3.6;
-    run.radius = 350.0;
-    run.cant = 0.1;
-    const RunResult r = runVehicle(d, run);
+    const RunResult r = runInR350("manchester-benchmark.xml");
     ASSERT_TRUE(r.failure.empty()) << r.failure;
-    const std::vector<double> s = column(r.csv, "s_m");
-    auto inArc = [&](const std::string& name) {
-        const std::vector<double> v = column(r.csv, name);
-        double sum = 0.0;
-        int n = 0;
-        for (std::size_t i = 0; i < v.size(); ++i)
-            if (s[i] > 160.0 && s[i] < 200.0) sum += v[i], ++n;
-        return sum / n;
-    };
+    auto inArc = [&](const std::string& name) { return meanInArc(r, name); };
     const double leadingOuter = inArc("ws1_Y_right_kN");
     EXPECT_LT(inArc("ws1_y_mm"), -5.0);  // flange contact on the right
     EXPECT_GT(inArc("ws2_y_mm"), -3.0);
@@ -170,23 +177,9 @@ TEST(FreightWagon, LeadingOuterWheelFlangesInR350At50) {
     // The reference manual's third configuration (R = 350 m, 100 mm cant, 50 km/h), the curve to
     // the left: the leading wheelset runs against the outer (right) rail with the largest lateral
     // force of all wheels; the trailing wheelset of the bogie carries next to none on that rail.
-    const VehicleDescription d = readVehicle(vehicleFile("freight-18-100.xml"));
-    RunSettings run;
-    run.length = 260.0;
-    run.speed = 50.0 / 3.6;
-    run.radius = 350.0;
-    run.cant = 0.1;
-    const RunResult r = runVehicle(d, run);
+    const RunResult r = runInR350("freight-18-100.xml");
     ASSERT_TRUE(r.failure.empty()) << r.failure;
-    const std::vector<double> s = column(r.csv, "s_m");
-    auto inArc = [&](const std::string& name) {
-        const std::vector<double> v = column(r.csv, name);
-        double sum = 0.0;
-        int n = 0;
-        for (std::size_t i = 0; i < v.size(); ++i)
-            if (s[i] > 160.0 && s[i] < 200.0) sum += v[i], ++n;
-        return sum / n;
-    };
+    auto inArc = [&](const std::string& name) { return meanInArc(r, name); };
     const double leadingOuter = inArc("ws1_Y_right_kN");
     EXPECT_LT(inArc("ws1_y_mm"), -7.0);
     for (const char* other : {"ws1_Y_left_kN", "ws2_Y_left_kN", "ws2_Y_right_kN", "ws3_Y_left_kN",
