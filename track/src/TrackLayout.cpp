@@ -151,31 +151,22 @@ TrackPoint TrackLayout::at(double s) const {
     return p;
 }
 
-namespace {
-
-// Newton on (point − r(s))·t(s) = 0 from s, whose derivative is −(1 − κ·lateral).
-TrackProjection newton(const TrackLayout& t, const Eigen::Vector2d& point, double s) {
+TrackProjection TrackLayout::project(const Eigen::Vector2d& point, double guess) const {
+    double s = std::clamp(guess, 0.0, length_);
     double lateral = 0.0;
     for (int it = 0; it < 30; ++it) {
-        const TrackPoint p = t.at(s);
-        const Eigen::Vector2d tangent(std::cos(p.heading), std::sin(p.heading));
+        const TrackPoint p = at(s);
+        const Eigen::Vector2d t(std::cos(p.heading), std::sin(p.heading));
         const Eigen::Vector2d d = point - p.position;
-        lateral = tangent.x() * d.y() - tangent.y() * d.x();
-        const double step = d.dot(tangent) / std::max(0.1, 1.0 - p.curvature * lateral);
-        const double next = std::clamp(s + step, 0.0, t.length());
+        const double along = d.dot(t);
+        lateral = t.x() * d.y() - t.y() * d.x();
+        // Newton on (point − r(s))·t(s) = 0, whose derivative is −(1 − κ·lateral).
+        const double step = along / std::max(0.1, 1.0 - p.curvature * lateral);
+        const double next = std::clamp(s + step, 0.0, length_);
         if (std::abs(next - s) < 1e-10) return {next, lateral};
         s = next;
     }
     return {s, lateral};
-}
-
-}  // namespace
-
-TrackProjection TrackLayout::project(const Eigen::Vector2d& point, double guess) const {
-    const TrackProjection first = newton(*this, point, std::clamp(guess, 0.0, length_));
-    // Polish from the start of the sample interval found, so that the result does not depend on
-    // the guess (a resumed run reproduces an uninterrupted one bit for bit).
-    return newton(*this, point, std::floor(first.s / kStep) * kStep);
 }
 
 TrackProjection TrackLayout::project(const Eigen::Vector2d& point) const {
