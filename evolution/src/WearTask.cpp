@@ -35,12 +35,18 @@ void read(std::istringstream& in, SimTK::Vector& v) {
 
 WearTask::WearTask(std::string name, const VehicleDescription& vehicle, std::shared_ptr<const Track> track,
                    const ContactModel& contact, std::vector<std::shared_ptr<WheelsetTrackContact>> contacts,
-                   const WearModel& model, double speed, double start, double interval, WearSection section)
+                   const WearModel& model, double speed, double start, double interval, WearSection section,
+                   const Rcf& rcf)
     : name_(std::move(name)), speed_(speed), start_(start) {
     vehicle_ = std::make_unique<Vehicle>(system_, vehicle, std::move(track), contact, start, speed, std::move(contacts));
     for (const VehicleWheelset& w : vehicle_->wheelsets()) {
         recorders_.push_back(std::make_unique<WearRecorder>(w.force, model, model, 1e-3, section));
         system_.system.addEventReporter(new ContactReporter(w.force, *recorders_.back(), interval));
+    }
+    for (const auto& [k, sides] : rcf.wheels) {
+        rcf_.emplace_back(k, std::make_unique<RcfRecorder>(sides, section));
+        system_.system.addEventReporter(
+            new ContactReporter(vehicle_->wheelsets()[k].force, *rcf_.back().second, rcf.interval));
     }
     system_.system.realizeTopology();
     integrator_ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system_.system);
@@ -64,6 +70,7 @@ void WearTask::advanceTo(double station) {
 
 void WearTask::clearWear() {
     for (std::size_t k = 0; k < recorders_.size(); ++k) recorders_[k]->reset(vehicle_->wheelsets()[k].force);
+    for (auto& r : rcf_) r.second->take();
 }
 
 std::string WearTask::state() const {

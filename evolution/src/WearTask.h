@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "RcfRecorder.h"
 #include "railwear/plugin/ContactReporter.h"
 #include "railwear/plugin/WearRecorder.h"
 #include "railwear/vehicles/Vehicle.h"
@@ -15,11 +16,18 @@ namespace railwear::detail {
 
 class WearTask {
 public:
+    /// Which wheels of which wheelset (0-based) record RCF data sets, how often [s].
+    struct Rcf {
+        std::vector<std::pair<int, std::array<bool, 2>>> wheels;
+        double interval = 0.0;
+    };
+
     /// The vehicle starts at station `start` (car body) on `track` with the shared `contacts`.
     /// `name` (configuration and speed) names the run in errors.
     WearTask(std::string name, const VehicleDescription& vehicle, std::shared_ptr<const Track> track,
              const ContactModel& contact, std::vector<std::shared_ptr<WheelsetTrackContact>> contacts,
-             const WearModel& model, double speed, double start, double interval, WearSection section);
+             const WearModel& model, double speed, double start, double interval, WearSection section,
+             const Rcf& rcf);
 
     /// Integrates until the car body reaches station s (at the constant speed).
     void advanceTo(double station);
@@ -28,6 +36,8 @@ public:
 
     const Vehicle& vehicle() const { return *vehicle_; }
     const WearRecorder& recorder(std::size_t wheelset) const { return *recorders_[wheelset]; }
+    /// The RCF recorders, with their wheelsets (0-based), in the order asked.
+    const std::vector<std::pair<int, std::unique_ptr<RcfRecorder>>>& rcf() const { return rcf_; }
     double speed() const { return speed_; }
     double start() const { return start_; }
 
@@ -42,6 +52,7 @@ private:
     RailSystem system_;
     std::unique_ptr<Vehicle> vehicle_;
     std::vector<std::unique_ptr<WearRecorder>> recorders_;
+    std::vector<std::pair<int, std::unique_ptr<RcfRecorder>>> rcf_;
     std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator_;
     std::unique_ptr<SimTK::TimeStepper> stepper_;
     std::string name_;

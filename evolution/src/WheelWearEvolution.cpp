@@ -6,6 +6,7 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/partitioner.h>
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -128,6 +129,10 @@ struct Evolution {
                 throw Error("configuration '" + c.name + "': the wear section is shorter than the vehicle", p.file, 0, "length");
             tracks.push_back(detail::configurationTrack(c, p.file, half + 20.0));
         }
+        for (const RcfWheels& w : p.rcf)
+            if (w.wheelset > wheelsets)
+                throw Error("<rcf wheelset=\"" + std::to_string(w.wheelset) + "\">: the vehicle has " +
+                                std::to_string(wheelsets) + " wheelsets", p.file, 0, "wheelset");
         buildContacts();
     }
 
@@ -210,8 +215,11 @@ struct Evolution {
         if (c.identifierFile) v = readVehicle(project.vehicleFile, readIdentifiers(*c.identifierFile));
         char name[160];
         std::snprintf(name, sizeof name, "%s at %.0f km/h", c.name.c_str(), 3.6 * c.speeds[j].speed);
+        WearTask::Rcf rcf;
+        for (const RcfWheels& w : project.rcf) rcf.wheels.emplace_back(w.wheelset - 1, w.sides);
+        rcf.interval = 2.0 * M_PI * vehicle.wheelset.radius / (c.speeds[j].speed * project.recordsPerRevolution);
         return std::make_unique<WearTask>(name, v, tracks[i], project.contact, contacts[i], *model, c.speeds[j].speed,
-                                          halfLength[i] + 5.0, kSampleInterval, WearSection{c.wearStart, c.length});
+                                          halfLength[i] + 5.0, kSampleInterval, WearSection{c.wearStart, c.length}, rcf);
     }
 
     // Every task goes on from the state it reached, rebuilt afresh on the new profiles: a run
@@ -317,6 +325,29 @@ struct Evolution {
         for (std::size_t w = 0; w < current.size(); ++w)
             writeProfile((dir / ("ws" + std::to_string(w / 2 + 1) + "-" + sideName(w % 2) + ".prf")).string(), current[w]);
         writeFileAtomically((out / "run.log").string(), log);
+    }
+
+    // The RCF records of the step just run: rcf/step-NNNNNN/<configuration>-<speed>-wsK-side.csv.
+    void writeRcf(int step) const {
+        if (project.rcf.empty()) return;
+        const fs::path dir = fs::path(options.out) / "rcf" / stepName(step);
+        fs::create_directories(dir);
+        for (std::size_t n = 0; n < tasks.size(); ++n) {
+            const auto [i, j] = taskIndex[n];
+            char run[160];
+            std::snprintf(run, sizeof run, "%s-%.0fkmh", project.configurations[i].name.c_str(),
+                          3.6 * project.configurations[i].speeds[j].speed);
+            std::string slug(run);
+            for (char& ch : slug)
+                if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-') ch = '_';
+            for (const auto& [k, recorder] : tasks[n]->rcf()) {
+                const auto rows = recorder->take();
+                for (int m = 0; m < 2; ++m)
+                    if (!rows[m].empty())
+                        writeFileAtomically((dir / (slug + "-ws" + std::to_string(k + 1) + "-" + sideName(m) + ".csv")).string(),
+                                            detail::kRcfHeader + rows[m]);
+            }
+        }
     }
 
     void writeDepth(int step, const std::vector<Profile>& before) {
@@ -444,6 +475,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
         for (int k = (midIteration && it == firstIteration) ? firstStep : 0; k < project.wear.steps; ++k) {
             const auto t0 = std::chrono::steady_clock::now();
             e.runStep(k);
+            e.writeRcf(global + 1);
             const auto t1 = std::chrono::steady_clock::now();
             const std::vector<Profile> before = e.current;
             const double depth = e.update(e.combine(), global + 1);

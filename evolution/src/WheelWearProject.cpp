@@ -219,9 +219,21 @@ WheelWearProject readWheelWearProject(const std::string& path) {
     else p.contact = defaultContact();
     for (const XmlElement& f : root.children("finish")) p.finish.push_back(finish(f));
     if (const auto r = root.child("results")) {
-        r->allowAttributes({"save-every", "wear-depth"});
+        r->allowAttributes({"directory", "save-every", "wear-depth", "records-per-revolution"});
+        r->allowChildren({"rcf"});
+        if (const auto d = r->text("directory")) p.resultsDirectory = relative(path, *d);
         p.saveEvery = count(*r, "save-every", 1, 1, 1000000);
         p.saveWearDepth = flag(*r, "wear-depth", false);
+        p.recordsPerRevolution = count(*r, "records-per-revolution", 4, 1, 360);
+        for (const XmlElement& w : r->children("rcf")) {
+            w.allowAttributes({"wheelset", "side"});
+            RcfWheels wheels;
+            wheels.wheelset = count(w, "wheelset", 1, 1, 64);
+            const std::string side = w.text("side", "both");
+            if (side != "left" && side != "right" && side != "both") w.fail("expected left, right or both", "side");
+            wheels.sides = {side != "right", side != "left"};
+            p.rcf.push_back(wheels);
+        }
     }
     if (const auto t = root.child("threads")) {
         t->allowAttributes({"value"});

@@ -13,6 +13,7 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: railwear wheel-wear PROJECT.xml --out DIR [--threads N] [--continue] [--full] [--quiet]\n"
+    "(--out may be left out where the project gives <results directory=...>)\n"
     "Runs the project's configurations and speeds in parallel in lock-step wear steps and writes\n"
     "DIR/control-parameters.csv, the profiles of every saved step, run.log and a state file that\n"
     "--continue resumes from. Without --full, the project's <quick> setting runs (fewer steps,\n"
@@ -27,9 +28,9 @@ int runWheelWear(const std::vector<std::string>& args) {
         return 0;
     }
     if (cl.positionals().size() != 1) throw Error("give exactly one PROJECT.xml (see railwear wheel-wear --help)");
-    const auto out = cl.value("out");
-    if (!out) throw Error("--out DIR is required");
     const WheelWearProject full = readWheelWearProject(cl.positionals().front());
+    const auto out = cl.value("out") ? cl.value("out") : full.resultsDirectory;
+    if (!out) throw Error("give --out DIR (the project names no <results directory=...>)");
     const WheelWearProject project = cl.flag("full") ? full : quickProject(full);
     EvolutionOptions o;
     o.out = *out;

@@ -249,6 +249,39 @@ TEST_F(CurveRun, ReportDrawsProfilesWearDepthAndParameters) {
     EXPECT_GT(fs::file_size(png), 20000u);  // a blank page is a few kB
 }
 
+TEST(WheelWearEvolution, RcfDataSetsRecordPressureAndTractionPerRevolution) {
+    const std::string rcf = "  <results wear-depth=\"true\" records-per-revolution=\"4\"><rcf wheelset=\"1\" side=\"left\"/></results>\n";
+    std::string text = projectText(false, 60, 1, 10);
+    const std::string plain = "  <results wear-depth=\"true\"/>\n";
+    text.replace(text.find(plain), plain.size(), rcf);
+    run(writeProject("rcf", text), "rcf", 2);
+    const fs::path file = scratch() / "rcf/rcf/step-000001/c-60kmh-ws1-left.csv";
+    ASSERT_TRUE(fs::exists(file)) << file;
+    EXPECT_FALSE(fs::exists(scratch() / "rcf/rcf/step-000001/c-60kmh-ws1-right.csv"));
+    std::istringstream in(read(file));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "record,time_s,station_m,patch,normal_force_N,wheel_arc_mm,x_mm,eta_mm,pressure_MPa,"
+                    "traction_x_MPa,traction_eta_MPa");
+    int records = 0;
+    double peak = 0.0, previousTime = -1.0;
+    while (std::getline(in, line)) {
+        std::vector<double> v;
+        std::istringstream r(line);
+        for (std::string f; std::getline(r, f, ',');) v.push_back(std::stod(f));
+        ASSERT_EQ(v.size(), 11u) << line;
+        if (v[1] != previousTime) ++records, previousTime = v[1];
+        peak = std::max(peak, v[8]);
+        // Coulomb: the traction never exceeds μ·p (μ = 0.3; rounding of the printed MPa).
+        EXPECT_LE(std::hypot(v[9], v[10]), 0.3 * v[8] + 2e-4) << line;
+    }
+    // The car body runs 8 m (minus the vehicle) in the step: 8 m / (2π · 0.475 m) × 4 records.
+    const double expected = 8.0 / (2.0 * M_PI * 0.475) * 4.0;
+    EXPECT_NEAR(records, expected, 1.5);
+    EXPECT_GT(peak, 500.0);   // a loaded freight wheel on its tread: about 1 GPa
+    EXPECT_LT(peak, 2500.0);
+}
+
 TEST(WheelWearEvolution, ContinueWithoutStateIsAClearError) {
     const WheelWearProject p = writeProject("nostate", projectText(false, 60, 1, 10));
     try {

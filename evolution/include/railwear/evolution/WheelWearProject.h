@@ -62,6 +62,12 @@ struct WearSettings {
     WearParameters parameters;
 };
 
+/// Wheels whose rolling-contact-fatigue data set is saved ("Rolling contact fatigue" group).
+struct RcfWheels {
+    int wheelset = 1;                   ///< 1..N
+    std::array<bool, 2> sides{true, true};  ///< left, right
+};
+
 struct WheelWearProject {
     std::string name, file;
     std::string vehicleFile;
@@ -73,8 +79,11 @@ struct WheelWearProject {
     std::optional<double> quickWearLength;
     ContactModel contact;
     std::vector<FinishCondition> finish;
+    std::optional<std::string> resultsDirectory;  ///< "Directory for saving results"; --out overrides
     int saveEvery = 1;
     bool saveWearDepth = false;
+    std::vector<RcfWheels> rcf;
+    int recordsPerRevolution = 4;  ///< N_r
     int threads = 0;            ///< 0: all cores
 };
 
