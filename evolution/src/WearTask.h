@@ -22,12 +22,13 @@ public:
         double interval = 0.0;
     };
 
-    /// The vehicle starts at station `start` (car body) on `track` with the shared `contacts`.
+    /// The vehicle starts at station `start` (car body) on `track` with the shared `contacts`;
+    /// wear is sampled every `interval` [s] into histograms of bins `width` [m] wide.
     /// `name` (configuration and speed) names the run in errors.
     WearTask(std::string name, const VehicleDescription& vehicle, std::shared_ptr<const Track> track,
              const ContactModel& contact, std::vector<std::shared_ptr<WheelsetTrackContact>> contacts,
-             const WearModel& model, double speed, double start, double interval, WearSection section,
-             const Rcf& rcf);
+             const WearModel& model, double speed, double start, double interval, double width,
+             WearSection section, const Rcf& rcf);
 
     /// Integrates until the car body reaches station s (at the constant speed).
     void advanceTo(double station);

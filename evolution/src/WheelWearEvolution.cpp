@@ -2,11 +2,12 @@
 
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
-#include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/partitioner.h>
+#include <oneapi/tbb/task_arena.h>
+#include <oneapi/tbb/task_group.h>
 
 #include <cctype>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,6 +36,24 @@ using detail::WearTask;
 constexpr double kSampleInterval = 1e-3;  // wear sampling [s]
 constexpr const char* kStateFile = "state.rwstate";
 constexpr const char* kCsvHeader = "step,mileage_km,wheelset,side,Sd_mm,Sh_mm,qR_mm,Tw_mm,St_mm,dSd_mm,dSt_mm\n";
+
+// The CSV and the log grow by appending (rewriting them at every step would cost I/O growing with
+// the square of the step count); the state file records their lengths, and --continue cuts them
+// back to those, so what an interrupted append left is dropped.
+void append(const fs::path& path, const std::string& text) {
+    std::ofstream f(path, std::ios::app | std::ios::binary);
+    f << text;
+    f.flush();
+    if (!f) throw Error("cannot append to the file", path.string());
+}
+
+void cutBack(const fs::path& path, std::uintmax_t size) {
+    std::error_code ec;
+    if (!fs::exists(path) || fs::file_size(path) < size)
+        throw Error("the results file is shorter than the state file says: it was changed after the run", path.string());
+    fs::resize_file(path, size, ec);
+    if (ec) throw Error("cannot cut the file back to its saved length: " + ec.message(), path.string());
+}
 
 double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -91,6 +110,7 @@ struct Evolution {
     EvolutionOptions options;
     std::unique_ptr<WearModel> model;
     VehicleDescription vehicle;
+    std::vector<VehicleDescription> vehicles;     // per configuration: with its identifiers
     std::vector<std::shared_ptr<Track>> tracks;   // per configuration
     std::vector<Profile> reference, current;      // per wheel: wheelset k, side m at 2k + m
     std::vector<double> radiusAtZero;             // per wheel
@@ -100,7 +120,9 @@ struct Evolution {
     std::vector<std::unique_ptr<WearTask>> tasks;
     std::vector<std::pair<int, int>> taskIndex;   // (configuration, speed)
     std::vector<std::string> boundary;            // per task: its state at the last wear step
-    std::string csv = kCsvHeader, log;
+    std::string log;                              // lines not yet appended to run.log
+    std::uintmax_t csvBytes = 0, logBytes = 0;    // written to control-parameters.csv, run.log
+    std::vector<std::size_t> order;               // tasks, the longest runs first
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
     Evolution(const WheelWearProject& p, const EvolutionOptions& o) : project(p), options(o) {
@@ -120,7 +142,11 @@ struct Evolution {
         if (p.wear.symmetricWheels && left.length() != right.length())
             throw Error("symmetrical wear of the wheels of a wheelset needs the same profile on both wheels", p.file);
         for (const WearConfiguration& c : p.configurations) {
-            const double half = 0.5 * vehicle.bogieCentres + 0.5 * bogieWheelbase();
+            Identifiers own = ids;  // the configuration's identifiers over the project's
+            if (c.identifierFile)
+                for (auto& [name, value] : readIdentifiers(*c.identifierFile)) own.insert_or_assign(name, value);
+            vehicles.push_back(c.identifierFile ? readVehicle(p.vehicleFile, own) : vehicle);
+            const double half = 0.5 * vehicles.back().bogieCentres + 0.5 * bogieWheelbase(vehicles.back());
             halfLength.push_back(half);
             if (c.wearStart < half + 5.0)
                 throw Error("configuration '" + c.name + "': the wear section must start at least " +
@@ -133,7 +159,6 @@ struct Evolution {
             if (w.wheelset > wheelsets)
                 throw Error("<rcf wheelset=\"" + std::to_string(w.wheelset) + "\">: the vehicle has " +
                                 std::to_string(wheelsets) + " wheelsets", p.file, 0, "wheelset");
-        buildContacts();
     }
 
     Profile loadWheel(const std::string& name) const {
@@ -143,9 +168,9 @@ struct Evolution {
         return loadProfile(path.is_absolute() ? name : (fs::path(vehicle.file).parent_path() / path).string(), ProfileKind::Wheel);
     }
 
-    double bogieWheelbase() const {
-        if (const auto* b = std::get_if<TwoAxleBogieData>(&vehicle.bogie)) return b->wheelbase;
-        return std::get<ThreePieceBogieData>(vehicle.bogie).wheelbase;
+    static double bogieWheelbase(const VehicleDescription& v) {
+        if (const auto* b = std::get_if<TwoAxleBogieData>(&v.bogie)) return b->wheelbase;
+        return std::get<ThreePieceBogieData>(v.bogie).wheelbase;
     }
 
     // The wheelset whose contact table wheelset k uses: with symmetrical wear of the wheelsets
@@ -185,41 +210,41 @@ struct Evolution {
         for (std::size_t i = 0; i < project.configurations.size(); ++i)
             for (std::size_t j = 0; j < project.configurations[i].speeds.size(); ++j) taskIndex.emplace_back(i, j);
         tasks.resize(taskIndex.size());
+        order.resize(taskIndex.size());
+        std::iota(order.begin(), order.end(), std::size_t(0));
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return runTime(a) > runTime(b); });
         forEachTask([&](std::size_t n) { tasks[n] = makeTask(n); });
     }
 
-    // f(n) for every task, the slowest (longest simulated time per metre) first and each on its
-    // own, so that two threads are not left waiting on one long run.
+    // f(n) for every task, the longest runs first, each handed to the next free thread, so that
+    // the threads are not left waiting on one long run at the end of a step.
     template <class F>
     void forEachTask(F&& f) const {
-        std::vector<std::size_t> order(taskIndex.size());
-        std::iota(order.begin(), order.end(), std::size_t(0));
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            return secondsPerMetre(a) > secondsPerMetre(b);
-        });
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 1),
-                          [&](const tbb::blocked_range<std::size_t>& r) {
-                              for (std::size_t k = r.begin(); k != r.end(); ++k) f(order[k]);
-                          },
-                          tbb::simple_partitioner());
+        std::atomic<std::size_t> next{0};
+        tbb::task_group group;
+        for (int t = 0; t < tbb::this_task_arena::max_concurrency(); ++t)
+            group.run([&] {
+                for (std::size_t k; (k = next++) < order.size();) f(order[k]);
+            });
+        group.wait();
     }
-    double secondsPerMetre(std::size_t n) const {
+    // Simulated time of a task's wear step [s].
+    double runTime(std::size_t n) const {
         const auto [i, j] = taskIndex[n];
-        return 1.0 / project.configurations[i].speeds[j].speed;
+        return stepLength(i) / project.configurations[i].speeds[j].speed;
     }
 
     std::unique_ptr<WearTask> makeTask(std::size_t n) const {
         const auto [i, j] = taskIndex[n];
         const WearConfiguration& c = project.configurations[i];
-        VehicleDescription v = vehicle;
-        if (c.identifierFile) v = readVehicle(project.vehicleFile, readIdentifiers(*c.identifierFile));
         char name[160];
         std::snprintf(name, sizeof name, "%s at %.0f km/h", c.name.c_str(), 3.6 * c.speeds[j].speed);
         WearTask::Rcf rcf;
         for (const RcfWheels& w : project.rcf) rcf.wheels.emplace_back(w.wheelset - 1, w.sides);
         rcf.interval = 2.0 * M_PI * vehicle.wheelset.radius / (c.speeds[j].speed * project.recordsPerRevolution);
-        return std::make_unique<WearTask>(name, v, tracks[i], project.contact, contacts[i], *model, c.speeds[j].speed,
-                                          halfLength[i] + 5.0, kSampleInterval, WearSection{c.wearStart, c.length}, rcf);
+        return std::make_unique<WearTask>(name, vehicles[i], tracks[i], project.contact, contacts[i], *model,
+                                          c.speeds[j].speed, halfLength[i] + 5.0, kSampleInterval, project.wear.interval,
+                                          WearSection{c.wearStart, c.length}, rcf);
     }
 
     // Every task goes on from the state it reached, rebuilt afresh on the new profiles: a run
@@ -277,8 +302,9 @@ struct Evolution {
         b = sum;
     }
 
-    // Eq. 16.16–16.17 for every wheel; returns the largest depth.
-    double update(const std::vector<WearHistogram>& h, int step) {
+    // Eq. 16.16–16.17 for every wheel, then the tasks go on with the new profiles unless the
+    // iteration ends; returns the largest depth.
+    double update(const std::vector<WearHistogram>& h, int step, bool goOn) {
         ProfileWearOptions o;
         o.degeneration = project.wear.interruptOnDegeneration ? DegenerationPolicy::Stop : DegenerationPolicy::RollBack;
         std::vector<std::string> depthRows;
@@ -299,7 +325,7 @@ struct Evolution {
             const auto [i, k] = jobs[n];
             contacts[i][k]->setWheelProfiles(current[2 * k], current[2 * k + 1]);
         });
-        restartTasks();
+        if (goOn) restartTasks();
         return deepest;
     }
 
@@ -309,22 +335,40 @@ struct Evolution {
         return out;
     }
 
+    // The saved step: its profiles (atomically), then its rows appended to the CSV, then the log.
     void record(int step, const std::vector<WheelControlParameters>& p) {
+        const fs::path out(options.out);
+        const fs::path dir = out / "profiles" / stepName(step);
+        fs::create_directories(dir);
+        for (std::size_t w = 0; w < current.size(); ++w)
+            writeProfile((dir / ("ws" + std::to_string(w / 2 + 1) + "-" + sideName(w % 2) + ".prf")).string(), current[w]);
+        std::string rows;
         char b[256];
         for (std::size_t w = 0; w < p.size(); ++w) {
             std::snprintf(b, sizeof b, "%d,%.3f,%zu,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", step,
                           step * project.wear.mileage * 1e-3, w / 2 + 1, sideName(w % 2), 1e3 * p[w].Sd, 1e3 * p[w].Sh,
                           1e3 * p[w].qR, 1e3 * p[w].Tw.value_or(0.0), 1e3 * p[w].St, 1e3 * p[w].dSd.value_or(0.0),
                           1e3 * p[w].dSt.value_or(0.0));
-            csv += b;
+            rows += b;
         }
+        append(out / "control-parameters.csv", rows);
+        csvBytes += rows.size();
+        flushLog();
+    }
+
+    void flushLog() {
+        append(fs::path(options.out) / "run.log", log);
+        logBytes += log.size();
+        log.clear();
+    }
+
+    // A fresh run: the CSV with its header, an empty log, no state of an earlier run.
+    void startFiles() {
         const fs::path out(options.out);
-        writeFileAtomically((out / "control-parameters.csv").string(), csv);
-        const fs::path dir = out / "profiles" / stepName(step);
-        fs::create_directories(dir);
-        for (std::size_t w = 0; w < current.size(); ++w)
-            writeProfile((dir / ("ws" + std::to_string(w / 2 + 1) + "-" + sideName(w % 2) + ".prf")).string(), current[w]);
-        writeFileAtomically((out / "run.log").string(), log);
+        fs::remove(out / kStateFile);
+        writeFileAtomically((out / "control-parameters.csv").string(), kCsvHeader);
+        writeFileAtomically((out / "run.log").string(), "");
+        csvBytes = std::char_traits<char>::length(kCsvHeader);
     }
 
     // The RCF records of the step just run: rcf/step-NNNNNN/<configuration>-<speed>-wsK-side.csv.
@@ -374,8 +418,8 @@ struct Evolution {
         for (const FinishCondition& f : project.finish)
             for (std::size_t w = 0; w < p.size(); ++w) {
                 const double v = f.parameter == "Sd" ? p[w].Sd : f.parameter == "Sh" ? p[w].Sh : f.parameter == "qR" ? p[w].qR
-                               : f.parameter == "St" ? p[w].St : f.parameter == "Tw" ? *p[w].Tw : f.parameter == "dSd" ? *p[w].dSd
-                                                                                                   : *p[w].dSt;
+                               : f.parameter == "St" ? p[w].St : f.parameter == "Tw" ? p[w].Tw.value_or(0.0)
+                               : f.parameter == "dSd" ? p[w].dSd.value_or(0.0) : p[w].dSt.value_or(0.0);
                 if (f.below ? v < f.limit : v > f.limit) {
                     char b[160];
                     std::snprintf(b, sizeof b, "%s %s %.3f mm on wheelset %zu %s (%.3f mm)", f.parameter.c_str(),
@@ -386,47 +430,73 @@ struct Evolution {
         return std::nullopt;
     }
 
+    // What a saved state depends on besides the profiles and runs: resuming with other settings
+    // (the quick setting's state with --full, say) would mix step lengths and mileages.
+    std::string settings() const {
+        std::string out;
+        char b[96];
+        std::snprintf(b, sizeof b, "settings %d %d %a %zu", project.wear.iterations, project.wear.steps,
+                      project.wear.mileage, project.configurations.size());
+        out += b;
+        for (const WearConfiguration& c : project.configurations) {
+            std::snprintf(b, sizeof b, " %a %a %zu", c.wearStart, c.length, c.speeds.size());
+            out += b;
+        }
+        return out;
+    }
+
     void saveState(int iteration, int step, int global) const {
         std::ostringstream out;
-        out << "railwear-wheel-wear-state 1\n" << iteration << " " << step << " " << global << "\n";
-        out << csv.size() << "\n" << csv;
+        out << "railwear-wheel-wear-state 2\n" << settings() << "\n";
+        out << iteration << " " << step << " " << global << " " << csvBytes << " " << logBytes << "\n";
         writeProfiles(out, current);
-        out << "tasks " << tasks.size() << "\n";
+        out << "tasks " << boundary.size() << "\n";
         for (const std::string& b : boundary) out << b;
         writeFileAtomically((fs::path(options.out) / kStateFile).string(), out.str());
     }
 
-    // Restores profiles, tables, the CSV so far and the runs; returns (iteration, step, global).
+    // Restores the profiles, cuts the CSV and the log back to the saved step and returns
+    // (iteration, step, global); the tables are built and the runs restored by the caller.
     std::array<int, 3> loadState() {
-        const std::string path = (fs::path(options.out) / kStateFile).string();
+        const fs::path out(options.out);
+        const std::string path = (out / kStateFile).string();
         std::ifstream f(path);
         if (!f) throw Error("nothing to continue: no " + std::string(kStateFile) + " in the results directory", path);
-        std::stringstream whole;
-        whole << f.rdbuf();
-        std::istringstream in(whole.str());
-        std::string magic;
+        std::string magic, saved;
         int version = 0;
+        f >> magic >> version;
+        if (magic != "railwear-wheel-wear-state" || version != 2) throw Error("not a RailWear state file (version 2)", path);
+        f.get();
+        std::getline(f, saved);
+        if (saved != settings())
+            throw Error("the state was saved by a run with other settings (the quick setting and --full differ): "
+                        "continue with the settings it was started with", path);
         std::array<int, 3> at{};
-        std::size_t csvSize = 0;
-        in >> magic >> version >> at[0] >> at[1] >> at[2] >> csvSize;
-        if (magic != "railwear-wheel-wear-state" || version != 1) throw Error("not a RailWear state file", path);
-        in.get();
-        csv.assign(csvSize, '\0');
-        in.read(csv.data(), static_cast<std::streamsize>(csvSize));
+        f >> at[0] >> at[1] >> at[2] >> csvBytes >> logBytes;
+        if (!f || at[1] < 0 || at[1] >= project.wear.steps || at[0] < 0 || at[0] > project.wear.iterations)
+            throw Error("the state file is damaged (position)", path);
+        std::stringstream rest;
+        rest << f.rdbuf();
+        std::istringstream in(rest.str());
         current = readProfiles(in, reference);
-        buildContacts();
-        startIteration();
-        std::string word;
+        std::string word, line;
         std::size_t count = 0;
         in >> word >> count;
-        if (word != "tasks" || count != tasks.size()) throw Error("the state file does not fit this project (tasks)", path);
-        std::string line;
+        if (word != "tasks") throw Error("the state file is damaged (tasks)", path);
         std::getline(in, line);
-        boundary.assign(tasks.size(), {});
+        boundary.assign(count, {});
         for (std::string& b : boundary)
             for (int row = 0; row < 4 && std::getline(in, line); ++row) b += line + "\n";
-        forEachTask([&](std::size_t n) { tasks[n]->restore(boundary[n]); });
+        cutBack(out / "control-parameters.csv", csvBytes);
+        cutBack(out / "run.log", logBytes);
         return at;
+    }
+
+    // The runs of the iteration a state was saved in, at their saved states.
+    void restoreTasks() {
+        startIteration();
+        if (boundary.size() != tasks.size()) throw Error("the state file does not fit this project (tasks)");
+        forEachTask([&](std::size_t n) { tasks[n]->restore(boundary[n]); });
     }
 
     void progress(int global, int total, int iteration, const WheelControlParameters& p) const {
@@ -457,13 +527,17 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
         const auto at = e.loadState();
         firstIteration = at[0], firstStep = at[1], global = at[2];
         e.log += "continued at step " + std::to_string(global) + "\n";
-    } else {
+    }
+    e.buildContacts();
+    // A run continued at the start of an iteration starts it afresh, as an uninterrupted run does.
+    const bool midIteration = options.resume && firstStep > 0;
+    if (midIteration) e.restoreTasks();
+    if (!options.resume) {
+        e.startFiles();
         e.record(0, e.parameters());
     }
     EvolutionResult result;
     result.stopReason = "done";
-    // A run continued at the start of an iteration starts it afresh, as an uninterrupted run does.
-    const bool midIteration = options.resume && firstStep > 0;
     for (int it = firstIteration; it < project.wear.iterations; ++it) {
         if (!(midIteration && it == firstIteration)) {
             e.startIteration();
@@ -478,7 +552,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
             e.writeRcf(global + 1);
             const auto t1 = std::chrono::steady_clock::now();
             const std::vector<Profile> before = e.current;
-            const double depth = e.update(e.combine(), global + 1);
+            const double depth = e.update(e.combine(), global + 1, k + 1 < project.wear.steps);
             const auto t2 = std::chrono::steady_clock::now();
             ++global;
             const auto p = e.parameters();
@@ -497,7 +571,6 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
             if (stop) {
                 result.stopReason = "finish condition: " + *stop;
                 e.log += result.stopReason + "\n";
-                writeFileAtomically((fs::path(options.out) / "run.log").string(), e.log);
                 it = project.wear.iterations;
                 break;
             }
@@ -508,7 +581,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
     result.mileage = global * project.wear.mileage;
     result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - e.started).count();
     e.log += "stopped: " + result.stopReason + "\n";
-    writeFileAtomically((fs::path(options.out) / "run.log").string(), e.log);
+    e.flushLog();
     return result;
 }
 

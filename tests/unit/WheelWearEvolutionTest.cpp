@@ -43,7 +43,8 @@ std::string read(const fs::path& path) {
 constexpr const char* kCurve =
     R"(<curve L1="2 m" P11="10 m" S1="30 m" R1="-350 m" H1="0.1 m" R12="10 m" dY1="10 mm" smoothing="2 m"/>)";
 
-// A short project: one configuration at one speed, the car body over 8 m of wear section. New
+// A short project: one configuration at one speed (two for speed < 0: 50 and 40 km/h, weights
+// 0.6 and 0.4), the car body over 8 m of wear section. New
 // R65 rails in the curve too: the flange then wears where Sd is measured (on the sample project's
 // worn outer rail the flange contact lies some 5 mm lower, below the Sd measuring height).
 std::string projectText(bool curve, double speed, int steps, double mileageKm, const std::string& extra = {}) {
@@ -54,7 +55,8 @@ std::string projectText(bool curve, double speed, int steps, double mileageKm, c
       << "    <track rail-left=\"R65\" rail-right=\"R65\" gauge=\"1520 mm\" "
       << "gauge-depth=\"13 mm\" inclination=\"1:20\" friction=\"0.3\"/>\n"
       << (curve ? std::string("    ") + kCurve + "\n" : std::string())
-      << "    <speed value=\"" << speed << " km/h\" weight=\"1\"/>\n"
+      << (speed > 0 ? "    <speed value=\"" + std::to_string(speed) + " km/h\" weight=\"1\"/>\n"
+                    : std::string("    <speed value=\"50 km/h\" weight=\"0.6\"/><speed value=\"40 km/h\" weight=\"0.4\"/>\n"))
       << "  </configuration>\n"
       << "  <wear steps=\"" << steps << "\" mileage=\"" << mileageKm << " km\" symmetric-wheelsets=\"true\" "
       << "symmetric-wheels=\"true\" model=\"archard\"><parameter name=\"k-V\" value=\"1.83e-13\"/></wear>\n"
@@ -161,7 +163,9 @@ TEST(WheelWearProject, ErrorsNameFileLineAndWhatWasExpected) {
 }
 
 TEST(WheelWearEvolution, TangentTrackWearsTheTread) {
-    const WheelWearProject p = writeProject("tangent", projectText(false, 60, 2, 200));
+    std::string text = projectText(false, 60, 2, 200);
+    text.replace(text.find("steps="), 0, "interval=\"0.5 mm\" ");  // finer histograms than the default
+    const WheelWearProject p = writeProject("tangent", text);
     const EvolutionResult r = run(p, "tangent", 2);
     ASSERT_EQ(r.steps, 2);
     EXPECT_DOUBLE_EQ(r.mileage, 400e3);
@@ -170,11 +174,11 @@ TEST(WheelWearEvolution, TangentTrackWearsTheTread) {
     EXPECT_LT(flange, 0.05 * tread);    // a wagon centred on straight track hardly touches its flanges
 }
 
-// The 350 m curve, run once with 1 thread and once with 2 (4 steps of 20 km).
+// The 350 m curve at two speeds, run once with 1 thread and once with 2 (4 steps of 20 km).
 class CurveRun : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        project = writeProject("curve", projectText(true, 50, 4, 20));
+        project = writeProject("curve", projectText(true, -1, 4, 20));
         single = run(project, "curve-1", 1);
     }
     static WheelWearProject project;
@@ -210,7 +214,7 @@ TEST_F(CurveRun, FinishConditionStopsAtTheStepItIsMetAndContinueCompletesTheRun)
     const auto rows = controlParameters("curve-1");
     const double limit = 0.5 * (rows.at({2, 1, "left"})[1] + rows.at({3, 1, "left"})[1]);
     const std::string finish = "  <finish parameter=\"Sd\" below=\"" + std::to_string(limit) + " mm\"/>\n";
-    const EvolutionResult stopped = run(writeProject("curve-finish", projectText(true, 50, 4, 20, finish)), "curve-c", 1);
+    const EvolutionResult stopped = run(writeProject("curve-finish", projectText(true, -1, 4, 20, finish)), "curve-c", 1);
     EXPECT_EQ(stopped.steps, 3);
     EXPECT_NE(stopped.stopReason.find("Sd <"), std::string::npos) << stopped.stopReason;
     EXPECT_NE(read(scratch() / "curve-c/run.log").find("finish condition"), std::string::npos);
@@ -280,6 +284,16 @@ TEST(WheelWearEvolution, RcfDataSetsRecordPressureAndTractionPerRevolution) {
     EXPECT_NEAR(records, expected, 1.5);
     EXPECT_GT(peak, 500.0);   // a loaded freight wheel on its tread: about 1 GPa
     EXPECT_LT(peak, 2500.0);
+}
+
+TEST(WheelWearEvolution, ContinueWithOtherSettingsIsAClearError) {
+    run(writeProject("settings", projectText(false, 60, 1, 10)), "settings", 1);
+    try {
+        run(writeProject("settings-2", projectText(false, 60, 2, 10)), "settings", 1, true);
+        FAIL() << "continued a 1-step run as a 2-step one";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("other settings"), std::string::npos) << e.what();
+    }
 }
 
 TEST(WheelWearEvolution, ContinueWithoutStateIsAClearError) {
