@@ -154,6 +154,33 @@ TEST(WheelRailForce, QuasiStaticPoseGivesTheContactSolution) {
     }
 }
 
+TEST(WheelRailForce, HertzPatchesHaveNoConformalCreepage) {
+    // The rolling wheelset with the Hertz normal model: its patches roll as their tangent plane
+    // (ContactPatch::stripCreepOffset is zero), also in a patch set a Kik-Piotrowski solve used.
+    TrackSetup t;
+    t.wheel = makeS1002();
+    t.rail = make60E1();
+    t.gauge = {1.435, 0.014, 1.0 / 40};
+    FreeWheelset w(t, model(0.0));
+    QuasiStaticCase c;
+    c.side = Side::Left;
+    c.y = 2e-3;
+    c.verticalForce = 60e3;
+    c.motion.velocity = {10.0, 0.0, 0.0};
+    c.motion.angularVelocity = {0.0, 10.0 / kR0, 0.0};
+    c.friction = w.track->rails.friction[0];
+    ContactWorkspace ws;
+    WheelsetContact online;
+    PatchSet patches;
+    solveQuasiStatic(w.contact->geometry(), w.contact->model(), c, ws, online, patches);  // Kik-Piotrowski
+    ContactModel hertz = w.contact->model().model();
+    hertz.normal = NormalContactModel::Hertz;
+    solveQuasiStatic(w.contact->geometry(), WheelRailContact(hertz), c, ws, online, patches);
+    ASSERT_GT(patches.count, 0);
+    for (int i = 0; i < patches.count; ++i)
+        for (int j = 0; j < patches.patches[i].strips; ++j) EXPECT_EQ(patches.patches[i].stripCreepOffset[j], 0.0) << j;
+}
+
 TEST(WheelRailForce, ObserverSeesTheElementsOfEachSample) {
     // Σ over samples of the element power densities × area × interval is the dissipated energy.
     struct Summing : ContactObserver {

@@ -104,10 +104,13 @@ bool WheelRailContact::solveNormal(const ContactPoint& point, const Interpenetra
     patch.rollingRadius = point.geometry.rollingRadius;
     patch.approach = overlap.atPoint;
     patch.virtualPenetration = overlap.atPoint;
+    const double sinAngle = std::sin(patch.contactAngle);
     for (int j = 0; j < patch.strips; ++j) {
         const SeparationNode n = h.at(patch.stripEta[j]);
         patch.stripWheelArc[j] = n.wheelArc;
         patch.stripRailArc[j] = n.railArc;
+        // Hertz's half-spaces roll as the tangent plane: no conformal creepage.
+        patch.stripRadius[j] = patch.rollingRadius - (patch.stripEta[j] - patch.referenceEta) * sinAngle;
     }
     const double damping = kp.dampingRatio * 1.5 * s.normalForce / overlap.atPoint * rate;
     patch.normalForce = std::max(0.0, s.normalForce + damping);
