@@ -98,8 +98,9 @@ void WheelsetTrackContact::locate(const Eigen::Matrix3d& rotation, const Eigen::
         if (!table_.lookup(pose.y, pose.yaw, out.contact[k]))
             throw Error("at station " + std::to_string(out.placement.s) + " m the wheelset is " +
                         mm(pose.y) + " off the " + toString(side) +
-                        " rail's centred position, beyond the contact table (±" +
-                        mm(table_.lateralMax()) + "): the wheel is climbing or off the rail");
+                        " rail's centred position at yaw " + std::to_string(1e3 * pose.yaw) +
+                        " mrad, beyond the contact table (" + mm(table_.lateralMin()) + " to " +
+                        mm(table_.lateralMax()) + " at zero yaw): the wheel is climbing or off the rail");
     }
 }
 

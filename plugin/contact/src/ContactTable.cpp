@@ -27,13 +27,13 @@ void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
     ContactWorkspace ws;
     WheelsetContact contact;
     const int centre = ny / 2;
-    first_ = 0;
-    last_ = ny - 1;
+    first_.assign(options_.yawNodes.size(), 0);
+    last_.assign(options_.yawNodes.size(), ny - 1);
     for (std::size_t j = 0; j < options_.yawNodes.size(); ++j) {
         // March outwards from the centre so that each node starts from its neighbour's roll.
         for (int m = 0; m < ny; ++m) {
             const int i = m <= centre ? centre - m : m;
-            if (i < first_ || i > last_) continue;  // beyond where a wheel left its rail
+            if (i < first_[j] || i > last_[j]) continue;  // beyond where a wheel left its rail
             const int neighbour = m == 0 ? -1 : (m <= centre ? i + 1 : i - 1);
             const double guess = neighbour < 0 ? 0.0 : nodes_[j * ny + neighbour].pose.roll;
             const double y = -options_.lateralRange + i * lateralStep_;
@@ -41,10 +41,11 @@ void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
             try {
                 pose = geometry.solveRigid(y, options_.yawNodes[j], std::nullopt, ws, guess);
             } catch (const Error&) {
-                // Far out a wheel climbs off its rail: the table ends there (a lookup beyond is
-                // a derailment). Near the centre the profiles cannot be in contact at all.
+                // Far out a wheel climbs off its rail: at this yaw the table ends there (a
+                // lookup beyond is a derailment). Near the centre the profiles cannot be in
+                // contact at all.
                 if (std::abs(y) < kMinimumRange) throw;
-                (i < centre ? first_ : last_) = i < centre ? i + 1 : i - 1;
+                (i < centre ? first_[j] : last_[j]) = i < centre ? i + 1 : i - 1;
                 continue;
             }
             geometry.evaluate(pose, contact, ws);
@@ -90,19 +91,21 @@ struct Identity {
 }  // namespace
 
 bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
-    const double u = (y + options_.lateralRange) / lateralStep_;
-    if (!(u >= first_) || u > last_) return false;
-    const int i = std::min(static_cast<int>(u), last_ - 1);
-    const double w = u - i;
     // Yaw: interpolate in yaw² between the bracketing |yaw| nodes.
     const auto& yn = options_.yawNodes;
     const double a = std::min(std::abs(yaw), yn.back());
     int j = 0;
     while (j + 2 < static_cast<int>(yn.size()) && a > yn[j + 1]) ++j;
+    // Lateral: inside the range both yaw rows cover.
+    const int j1 = yn.size() > 1 ? j + 1 : j;
+    const int lo = std::max(first_[j], first_[j1]), hi = std::min(last_[j], last_[j1]);
+    const double u = (y + options_.lateralRange) / lateralStep_;
+    if (!(u >= lo) || u > hi) return false;
+    const int i = std::max(0, std::min(static_cast<int>(u), hi - 1));
+    const double w = u - i;
     // Even quantities vary with yaw², the longitudinal position (odd) with yaw itself.
     const double v = yn.size() > 1 ? (a * a - yn[j] * yn[j]) / (yn[j + 1] * yn[j + 1] - yn[j] * yn[j]) : 0.0;
     const double vOdd = yn.size() > 1 ? (a - yn[j]) / (yn[j + 1] - yn[j]) : 0.0;
-    const int j1 = yn.size() > 1 ? j + 1 : j;
     const double sign = yaw < 0.0 ? -1.0 : 1.0;
 
     struct Source {

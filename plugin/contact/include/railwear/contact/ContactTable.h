@@ -43,9 +43,10 @@ public:
     /// contact cannot be found far out (a wheel climbing off its rail), the range ends before.
     bool lookup(double y, double yaw, WheelsetContact& out) const;
 
-    /// The lateral range covered: the options' range, less where a wheel climbed off its rail.
-    double lateralMin() const { return -options_.lateralRange + first_ * lateralStep_; }
-    double lateralMax() const { return -options_.lateralRange + last_ * lateralStep_; }
+    /// The lateral range covered at zero yaw: the options' range, less where a wheel climbed
+    /// off its rail (at larger yaw it may end sooner).
+    double lateralMin() const { return -options_.lateralRange + first_.front() * lateralStep_; }
+    double lateralMax() const { return -options_.lateralRange + last_.front() * lateralStep_; }
     const Options& options() const { return options_; }
 
 private:
@@ -69,7 +70,7 @@ private:
 
     Options options_;
     double lateralStep_ = 0.0, separationStep_ = 0.0;
-    int first_ = 0, last_ = 0;  // valid nodes
+    std::vector<int> first_, last_;  // valid lateral nodes of each yaw row
     std::vector<Node> nodes_;
     std::vector<SeparationNode> pool_;
 };
