@@ -222,7 +222,7 @@ VehicleDescription readVehicle(const std::string& path, const Identifiers& overr
     for (const auto& [name, id] : overrides) {
         const auto it = v.identifiers.find(name);
         if (it == v.identifiers.end())
-            throw Error("the vehicle declares no identifier '" + name + "' to override", path, 0, name);
+            throw Error("the vehicle " + path + " declares no identifier '" + name + "' to override", id.file, id.line, name);
         it->second.value = id.value;
         it->second.file = id.file;
         it->second.line = id.line;

@@ -124,7 +124,7 @@ RunResult runVehicle(const VehicleDescription& description, const RunSettings& r
         result.failure = where + std::string(e.what());
     }
     result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
-    result.simulated = duration;
+    result.simulated = integrator.getState().getTime();  // less than asked where the run failed
     result.steps = integrator.getNumStepsTaken();
     result.evaluations = integrator.getNumRealizations();
     return result;

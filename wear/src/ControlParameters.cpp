@@ -114,6 +114,7 @@ WheelControlParameters wheelControlParameters(const Profile& wheel, const Profil
 RailControlParameters railControlParameters(const Profile& rail, const Profile& reference,
                                             const RailMeasuringPoints& m) {
     RailControlParameters out;
+    topArc(reference), topArc(rail);  // both must cross the axis: a clear error if not
     const double topRef = *reference.heightAt(0.0), top = *rail.heightAt(0.0);
     out.W1 = topRef - top;
     out.W2 = gaugeFaceAt(rail, topRef - m.H, "W2") - gaugeFaceAt(reference, topRef - m.H, "W2");
