@@ -74,25 +74,32 @@ double oldArc(const Profile& after, const Sampled& x, double arc) {
     return x.arc[i] + f * (x.arc[i + 1] - x.arc[i]);
 }
 
+// Whether one of `sections` holds the issue (same type, within 1 mm of arc).
+bool covered(const ProfileIssue& issue, const std::vector<ProfileIssue>& sections) {
+    constexpr double tolerance = 1e-3;  // [m] of arc
+    return std::any_of(sections.begin(), sections.end(), [&](const ProfileIssue& b) {
+        return b.type == issue.type && issue.arcBegin >= b.arcBegin - tolerance && issue.arcEnd <= b.arcEnd + tolerance;
+    });
+}
+
 // The new profile's issues, in old arcs, that the old one did not have: a rail's head
 // underside, for one, is multi-valued by nature.
 std::vector<ProfileIssue> degenerations(const Profile& after, const Sampled& x, const std::vector<ProfileIssue>& before) {
-    constexpr double tolerance = 1e-3;  // [m] of arc
     std::vector<ProfileIssue> out;
     for (ProfileIssue issue : after.diagnose()) {
         issue.arcBegin = oldArc(after, x, issue.arcBegin);
         issue.arcEnd = oldArc(after, x, issue.arcEnd);
-        const bool natural = std::any_of(before.begin(), before.end(), [&](const ProfileIssue& b) {
-            return b.type == issue.type && issue.arcBegin >= b.arcBegin - tolerance &&
-                   issue.arcEnd <= b.arcEnd + tolerance;
-        });
-        if (!natural) out.push_back(issue);
+        if (!covered(issue, before)) out.push_back(issue);
     }
     return out;
 }
 
 WornProfile wear(const Profile& p, const WearDistribution& w, const Spread& spread,
                  const ProfileWearOptions& o) {
+    // A distribution booked on another profile would put the wear at the wrong arcs.
+    if (std::abs(w.arcLength() - p.length()) > 1e-6 * p.length())
+        throw Error("the wear distribution covers " + std::to_string(1e3 * w.arcLength()) + " mm of arc, the profile '" +
+                    p.name() + "' " + std::to_string(1e3 * p.length()) + " mm: it was booked on another profile");
     const Sampled x = sample(p, w, spread, o.spacing);
     const std::vector<ProfileIssue> natural = p.diagnose();
     std::vector<double> depth = x.depth;
@@ -104,15 +111,19 @@ WornProfile wear(const Profile& p, const WearDistribution& w, const Spread& spre
             throw Error("the wear step makes the " + std::string(toString(p.kind())) + " profile '" + p.name() +
                         "' degenerate: " + describe(issues) + "; reduce the wear per step or let it roll back");
         if (attempt == 7) throw Error("rolling back did not repair the profile '" + p.name() + "': " + describe(issues));
-        // Take the wear back over the section and fade it in again over a margin that widens
-        // with every attempt: a hard cut would leave a step that overhangs in its turn.
+        // Take the wear back over every section found so far and fade it in again over a margin
+        // that widens with every attempt (a hard cut would leave a step that overhangs in its
+        // turn); each attempt starts from the step's own wear.
+        for (const ProfileIssue& issue : issues)
+            if (!covered(issue, out.rolledBack)) out.rolledBack.push_back(issue);
         const double margin = o.rollBackMargin * (1 << attempt);
-        for (const ProfileIssue& issue : issues) {
-            for (std::size_t i = 0; i < x.arc.size(); ++i) {
-                const double d = std::max(issue.arcBegin - x.arc[i], x.arc[i] - issue.arcEnd);
-                if (d < margin) depth[i] *= d <= 0.0 ? 0.0 : 0.5 * (1.0 - std::cos(M_PI * d / margin));
+        for (std::size_t i = 0; i < x.arc.size(); ++i) {
+            double keep = 1.0;
+            for (const ProfileIssue& section : out.rolledBack) {
+                const double d = std::max(section.arcBegin - x.arc[i], x.arc[i] - section.arcEnd);
+                if (d < margin) keep = std::min(keep, d <= 0.0 ? 0.0 : 0.5 * (1.0 - std::cos(M_PI * d / margin)));
             }
-            out.rolledBack.push_back(issue);
+            depth[i] = keep * x.depth[i];
         }
         out.profile = moved(p, x, depth);
         out.appliedVolume = volume(x, depth);
