@@ -40,7 +40,7 @@ WearTask::WearTask(std::string name, const VehicleDescription& vehicle, std::sha
     : name_(std::move(name)), speed_(speed), start_(start) {
     vehicle_ = std::make_unique<Vehicle>(system_, vehicle, std::move(track), contact, start, speed, std::move(contacts));
     for (const VehicleWheelset& w : vehicle_->wheelsets()) {
-        recorders_.push_back(std::make_unique<WearRecorder>(w.force, model, model, width, section));
+        recorders_.push_back(std::make_unique<WearRecorder>(w.force, &model, nullptr, width, section));
         system_.system.addEventReporter(new ContactReporter(w.force, *recorders_.back(), interval));
     }
     for (const auto& [k, sides] : rcf.wheels) {

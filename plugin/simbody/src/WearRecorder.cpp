@@ -12,8 +12,8 @@ WearHistogram railHistogram(const WheelRailForce& f, Side s, double width) {
 
 }  // namespace
 
-WearRecorder::WearRecorder(const WheelRailForce& force, const WearModel& wheelModel,
-                           const WearModel& railModel, double width, WearSection section)
+WearRecorder::WearRecorder(const WheelRailForce& force, const WearModel* wheelModel,
+                           const WearModel* railModel, double width, WearSection section)
     : wheelModel_(wheelModel),
       railModel_(railModel),
       width_(width),
@@ -36,8 +36,8 @@ void WearRecorder::observe(const SimTK::State& state, const WheelRailForce& forc
     for (int i = 0; i < patches.count; ++i) {
         const ContactPatch& p = patches.patches[i];
         const int k = static_cast<int>(p.side);
-        wheels_[k].add(p, wheelModel_, interval, WornSurface::Wheel);
-        rails_[k].add(p, railModel_, interval, WornSurface::Rail);
+        if (wheelModel_) wheels_[k].add(p, *wheelModel_, interval, WornSurface::Wheel);
+        if (railModel_) rails_[k].add(p, *railModel_, interval, WornSurface::Rail);
     }
     distance_ += force.getWheelset().getBodyOriginVelocity(state).norm() * interval;
 }

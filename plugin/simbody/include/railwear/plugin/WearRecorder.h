@@ -20,9 +20,10 @@ struct WearSection {
 
 class WearRecorder : public ContactObserver {
 public:
-    /// Histograms over the force's current wheel and rail profiles, bins `width` [m] wide.
-    /// The models must outlive the recorder.
-    WearRecorder(const WheelRailForce& force, const WearModel& wheelModel, const WearModel& railModel,
+    /// Histograms over the force's current wheel and rail profiles, bins `width` [m] wide. A
+    /// null model leaves that surface unbooked (a wheel-wear run needs no rail wear). The models
+    /// must outlive the recorder.
+    WearRecorder(const WheelRailForce& force, const WearModel* wheelModel, const WearModel* railModel,
                  double width = 1e-3, WearSection section = {});
 
     void observe(const SimTK::State& state, const WheelRailForce& force, const PatchSet& patches,
@@ -36,8 +37,8 @@ public:
     void reset(const WheelRailForce& force);
 
 private:
-    const WearModel& wheelModel_;
-    const WearModel& railModel_;
+    const WearModel* wheelModel_;
+    const WearModel* railModel_;
     double width_;
     WearSection section_;
     std::array<WearHistogram, 2> wheels_, rails_;
