@@ -37,12 +37,7 @@ Profile syntheticWornR65() {
 namespace {
 
 Profile railProfile(const std::string& name, const std::string& projectFile) {
-    if (name == "R65-worn") return syntheticWornR65();
-    const auto names = standardProfileNames();
-    if (std::find(names.begin(), names.end(), name) != names.end()) return standardProfile(name);
-    const std::filesystem::path p(name);
-    return loadProfile(p.is_absolute() ? name : (std::filesystem::path(projectFile).parent_path() / p).string(),
-                       ProfileKind::Rail);
+    return name == "R65-worn" ? syntheticWornR65() : loadProfileNamedIn(projectFile, name, ProfileKind::Rail);
 }
 
 }  // namespace

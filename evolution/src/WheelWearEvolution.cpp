@@ -131,7 +131,8 @@ struct Evolution {
         if (p.vehicleIdentifiers) ids = readIdentifiers(*p.vehicleIdentifiers);
         vehicle = readVehicle(p.vehicleFile, ids);
         const WheelsetData& w = vehicle.wheelset;
-        const Profile left = loadWheel(w.profile), right = loadWheel(w.profileRight.value_or(w.profile));
+        const Profile left = loadProfileNamedIn(vehicle.file, w.profile, ProfileKind::Wheel);
+        const Profile right = loadProfileNamedIn(vehicle.file, w.profileRight.value_or(w.profile), ProfileKind::Wheel);
         const WheelsetDimensions dims{w.backToBack, 0.070, w.radius};
         for (int k = 0; k < wheelsets; ++k)
             for (const Profile* pr : {&left, &right}) {
@@ -159,13 +160,6 @@ struct Evolution {
             if (w.wheelset > wheelsets)
                 throw Error("<rcf wheelset=\"" + std::to_string(w.wheelset) + "\">: the vehicle has " +
                                 std::to_string(wheelsets) + " wheelsets", p.file, 0, "wheelset");
-    }
-
-    Profile loadWheel(const std::string& name) const {
-        const auto names = standardProfileNames();
-        if (std::find(names.begin(), names.end(), name) != names.end()) return standardProfile(name);
-        const fs::path path(name);
-        return loadProfile(path.is_absolute() ? name : (fs::path(vehicle.file).parent_path() / path).string(), ProfileKind::Wheel);
     }
 
     static double bogieWheelbase(const VehicleDescription& v) {

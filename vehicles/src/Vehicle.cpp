@@ -30,15 +30,6 @@ std::array<AxisCharacteristic, 3> characteristics(const SpringDamperData& d, dou
     return a;
 }
 
-// A profile named in the vehicle file: a standard name, or a file relative to the vehicle file.
-Profile wheelProfile(const std::string& name, const std::string& vehicleFile) {
-    const auto names = standardProfileNames();
-    if (std::find(names.begin(), names.end(), name) != names.end()) return standardProfile(name);
-    const std::filesystem::path p(name);
-    return loadProfile(p.is_absolute() ? name : (std::filesystem::path(vehicleFile).parent_path() / p).string(),
-                       ProfileKind::Wheel);
-}
-
 const char* sideName(int k) { return k == 0 ? "left" : "right"; }
 
 }  // namespace
@@ -81,12 +72,10 @@ SuspensionElement Vehicle::addSpring(const std::string& name, const Body& a, con
     return e;
 }
 
-void Vehicle::addWheelset(const std::string& name, double x, double load, const Profile& left, const Profile& right) {
+void Vehicle::addWheelset(const std::string& name, double x, double load) {
     const WheelsetData& w = description_.wheelset;
-    const WheelsetDimensions dims{w.backToBack, 0.070, w.radius};
     const std::size_t index = wheelsets_.size();
-    auto contact = index < given_.size() ? given_[index]
-                                         : std::make_shared<WheelsetTrackContact>(track_, left, right, dims, contact_);
+    auto contact = index < given_.size() ? given_[index] : ownContact();
     // Sit the wheelset at the static approach of its wheel load.
     QuasiStaticCase c;
     c.verticalForce = load;
@@ -109,18 +98,25 @@ void Vehicle::addWheelset(const std::string& name, double x, double load, const 
     wheelsets_.push_back(out);
 }
 
+std::shared_ptr<WheelsetTrackContact> Vehicle::ownContact() const {
+    const WheelsetData& w = description_.wheelset;
+    const std::string& file = description_.file;
+    return std::make_shared<WheelsetTrackContact>(
+        track_, loadProfileNamedIn(file, w.profile, ProfileKind::Wheel),
+        loadProfileNamedIn(file, w.profileRight.value_or(w.profile), ProfileKind::Wheel),
+        WheelsetDimensions{w.backToBack, 0.070, w.radius}, contact_);
+}
+
 void Vehicle::buildTwoAxleBogie(int index, double x, const TwoAxleBogieData& b) {
     const VehicleDescription& d = description_;
     const std::string bogie = "bogie " + std::to_string(index + 1);
     const double carLoad = 0.5 * d.carBody.mass * kGravity;  // on this bogie
     const double frameLoad = carLoad + b.frame.mass * kGravity;
     const SimTK::MobilizedBody frame = addBody(b.frame, {x, 0.0, b.frame.height});
-    const Profile left = wheelProfile(d.wheelset.profile, d.file);
-    const Profile right = wheelProfile(d.wheelset.profileRight.value_or(d.wheelset.profile), d.file);
     for (int axle = 0; axle < 2; ++axle) {
         const double xw = x + (axle == 0 ? 0.5 : -0.5) * b.wheelbase;
         const double wheelLoad = 0.25 * frameLoad + 0.5 * d.wheelset.body.mass * kGravity;
-        addWheelset(std::to_string(wheelsets_.size() + 1), xw, wheelLoad, left, right);
+        addWheelset(std::to_string(wheelsets_.size() + 1), xw, wheelLoad);
         const Body& ws = bodies_.back();
         for (int k = 0; k < 2; ++k) {
             const double y = (k == 0 ? 0.5 : -0.5) * b.primary.lateralSpacing;
@@ -153,11 +149,9 @@ void Vehicle::buildThreePieceBogie(int index, double x, const ThreePieceBogieDat
     std::array<SimTK::MobilizedBody, 2> sideFrames;
     for (int k = 0; k < 2; ++k)
         sideFrames[k] = addBody(b.sideFrame, {x, (k == 0 ? 0.5 : -0.5) * b.bearingAdapter.lateralSpacing, b.sideFrame.height});
-    const Profile left = wheelProfile(d.wheelset.profile, d.file);
-    const Profile right = wheelProfile(d.wheelset.profileRight.value_or(d.wheelset.profile), d.file);
     for (int axle = 0; axle < 2; ++axle) {
         const double xw = x + (axle == 0 ? 0.5 : -0.5) * b.wheelbase;
-        addWheelset(std::to_string(wheelsets_.size() + 1), xw, adapterLoad + 0.5 * d.wheelset.body.mass * kGravity, left, right);
+        addWheelset(std::to_string(wheelsets_.size() + 1), xw, adapterLoad + 0.5 * d.wheelset.body.mass * kGravity);
         const Body& ws = bodies_.back();
         for (int k = 0; k < 2; ++k)
             addSpring(bogie + " axle " + std::to_string(axle + 1) + " bearing adapter " + sideName(k), bodyOf(sideFrames[k]),

@@ -1,5 +1,8 @@
 #include "railwear/contact/StandardProfiles.h"
 
+#include <algorithm>
+#include <filesystem>
+
 #include "railwear/contact/Error.h"
 
 namespace railwear {
@@ -29,6 +32,13 @@ Profile loadProfile(const std::string& nameOrPath, ProfileKind kind,
     ProfileReadOptions o = options;
     o.kind = kind;
     return readProfile(nameOrPath, o);
+}
+
+Profile loadProfileNamedIn(const std::string& dataFile, const std::string& nameOrPath, ProfileKind kind) {
+    const auto names = standardProfileNames();
+    const std::filesystem::path p(nameOrPath);
+    const bool asGiven = p.is_absolute() || std::find(names.begin(), names.end(), nameOrPath) != names.end();
+    return loadProfile(asGiven ? nameOrPath : (std::filesystem::path(dataFile).parent_path() / p).string(), kind);
 }
 
 }  // namespace railwear

@@ -83,7 +83,9 @@ private:
     // A suspension element between bodies a (above) and b at a nominal point.
     SuspensionElement addSpring(const std::string& name, const Body& a, const Body& b, const SimTK::Vec3& point,
                                  const SpringDamperData& data, double preload);
-    void addWheelset(const std::string& name, double x, double load, const Profile& left, const Profile& right);
+    void addWheelset(const std::string& name, double x, double load);
+    /// A contact of the wheelset's own, with the profiles the vehicle file names.
+    std::shared_ptr<WheelsetTrackContact> ownContact() const;
     void buildTwoAxleBogie(int index, double x, const TwoAxleBogieData& b);
     void buildThreePieceBogie(int index, double x, const ThreePieceBogieData& b);
     const Body& bodyOf(const SimTK::MobilizedBody& m) const;

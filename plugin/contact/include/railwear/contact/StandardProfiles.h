@@ -62,5 +62,8 @@ Profile standardProfile(const std::string& name);
 /// A standard name, or else a file path read with readProfile().
 Profile loadProfile(const std::string& nameOrPath, ProfileKind kind,
                     const ProfileReadOptions& options = {});
+/// A profile named in a data file (vehicle, project): a standard name, or a path relative to
+/// the directory of `dataFile`.
+Profile loadProfileNamedIn(const std::string& dataFile, const std::string& nameOrPath, ProfileKind kind);
 
 }  // namespace railwear
