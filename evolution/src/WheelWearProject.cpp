@@ -6,55 +6,13 @@
 #include "railwear/contact/Quantity.h"
 #include "railwear/contact/TextFile.h"
 #include "railwear/contact/XmlFile.h"
+#include "railwear/vehicles/VehicleRun.h"
 
 namespace railwear {
 namespace {
 
 using io::XmlElement;
 using D = Dimension;
-
-double quantity(const XmlElement& e, const std::string& attribute, D d) {
-    try {
-        return parseQuantity(e.requiredText(attribute), d, attribute);
-    } catch (const Error& err) {
-        e.fail(err.message(), attribute);
-    }
-}
-
-double quantity(const XmlElement& e, const std::string& attribute, D d, double fallback, double low, double high) {
-    if (!e.text(attribute)) return fallback;
-    const double v = quantity(e, attribute, d);
-    if (!(v >= low && v <= high))
-        e.fail("value out of range [" + std::to_string(low) + ", " + std::to_string(high) + "] " + siUnit(d), attribute);
-    return v;
-}
-
-bool flag(const XmlElement& e, const std::string& attribute, bool fallback) {
-    const auto t = e.text(attribute);
-    if (!t) return fallback;
-    if (*t == "true" || *t == "on") return true;
-    if (*t == "false" || *t == "off") return false;
-    e.fail("expected true or false", attribute);
-}
-
-int count(const XmlElement& e, const std::string& attribute, int fallback, int low, int high) {
-    const double v = e.number(attribute, fallback, low, high);
-    if (v != std::floor(v)) e.fail("expected a whole number", attribute);
-    return static_cast<int>(v);
-}
-
-double slope(const XmlElement& e, const std::string& attribute, double fallback) {
-    const auto s = e.text(attribute);
-    if (!s) return fallback;
-    const auto colon = s->find(':');
-    try {
-        return colon == std::string::npos ? io::parseNumber(*s, attribute)
-                                          : io::parseNumber(s->substr(0, colon), attribute) /
-                                                io::parseNumber(s->substr(colon + 1), attribute);
-    } catch (const Error&) {
-        e.fail("expected a slope such as 1:20", attribute);
-    }
-}
 
 std::string relative(const std::string& project, const std::string& path) {
     const std::filesystem::path p(path);
@@ -64,14 +22,14 @@ std::string relative(const std::string& project, const std::string& path) {
 CurveParameters curve(const XmlElement& e) {
     e.allowAttributes({"L1", "P11", "S1", "R1", "H1", "R12", "dY1", "smoothing"});
     CurveParameters c;
-    c.leadTangent = quantity(e, "L1", D::Length, 0.0, 0.0, 1e5);
-    c.entryTransition = quantity(e, "P11", D::Length, 0.0, 0.0, 1e4);
-    c.arc = quantity(e, "S1", D::Length);
-    c.radius = quantity(e, "R1", D::Length);
-    c.cant = quantity(e, "H1", D::Length, 0.0, 0.0, 0.25);
-    c.exitTransition = quantity(e, "R12", D::Length, 0.0, 0.0, 1e4);
-    c.gaugeWidening = quantity(e, "dY1", D::Length, 0.0, 0.0, 0.035);
-    c.smoothing = quantity(e, "smoothing", D::Length, 0.0, 0.0, 100.0);
+    c.leadTangent = e.quantity("L1", D::Length, 0.0, 0.0, 1e5);
+    c.entryTransition = e.quantity("P11", D::Length, 0.0, 0.0, 1e4);
+    c.arc = e.quantity("S1", D::Length);
+    c.radius = e.quantity("R1", D::Length);
+    c.cant = e.quantity("H1", D::Length, 0.0, 0.0, 0.25);
+    c.exitTransition = e.quantity("R12", D::Length, 0.0, 0.0, 1e4);
+    c.gaugeWidening = e.quantity("dY1", D::Length, 0.0, 0.0, 0.035);
+    c.smoothing = e.quantity("smoothing", D::Length, 0.0, 0.0, 100.0);
     return c;
 }
 
@@ -81,8 +39,8 @@ WearConfiguration configuration(const XmlElement& e, const std::string& file) {
     WearConfiguration c;
     c.name = e.requiredText("name");
     c.weight = e.number("weight", 1.0, 0.0, 1.0);
-    c.length = quantity(e, "length", D::Length);
-    c.wearStart = quantity(e, "wear-start", D::Length, 0.0, 0.0, c.length);
+    c.length = e.quantity("length", D::Length);
+    c.wearStart = e.quantity("wear-start", D::Length, 0.0, 0.0, c.length);
     if (!(c.length > c.wearStart)) e.fail("the wear section must start before the end of the track", "wear-start");
     c.trackLength = c.length;
     if (const auto t = e.child("track")) {
@@ -90,9 +48,9 @@ WearConfiguration configuration(const XmlElement& e, const std::string& file) {
                             "friction-gauge-side", "model"});
         c.railLeft = t->text("rail-left", c.railLeft);
         c.railRight = t->text("rail-right", c.railRight);
-        c.gauge.gauge = quantity(*t, "gauge", D::Length, c.gauge.gauge, 1.0, 1.7);
-        c.gauge.measuringDepth = quantity(*t, "gauge-depth", D::Length, c.gauge.measuringDepth, 0.0, 0.03);
-        c.gauge.inclination = slope(*t, "inclination", c.gauge.inclination);
+        c.gauge.gauge = t->quantity("gauge", D::Length, c.gauge.gauge, 1.0, 1.7);
+        c.gauge.measuringDepth = t->quantity("gauge-depth", D::Length, c.gauge.measuringDepth, 0.0, 0.03);
+        c.gauge.inclination = t->slope("inclination", c.gauge.inclination);
         const double head = t->number("friction", 0.3, 0.0, 1.0);
         const double side = t->number("friction-gauge-side", head, 0.0, 1.0);
         for (RailFriction& f : c.friction) f.head = head, f.gaugeSide = side;
@@ -113,7 +71,7 @@ WearConfiguration configuration(const XmlElement& e, const std::string& file) {
     }
     for (const XmlElement& s : e.children("speed")) {
         s.allowAttributes({"value", "weight"});
-        c.speeds.push_back({quantity(s, "value", D::Speed, 0.0, 0.1, 120.0), s.number("weight", 1.0, 0.0, 1.0)});
+        c.speeds.push_back({s.quantity("value", D::Speed, 0.0, 0.1, 120.0), s.number("weight", 1.0, 0.0, 1.0)});
     }
     if (c.speeds.empty()) e.fail("a configuration needs at least one <speed>");
     double total = 0.0;
@@ -131,13 +89,13 @@ WearSettings wear(const XmlElement& e, const WearSettings& base) {
                        "interrupt-on-degeneration", "model"});
     e.allowChildren({"parameter"});
     WearSettings w = base;
-    w.iterations = count(e, "iterations", w.iterations, 1, 1000);
-    w.steps = count(e, "steps", w.steps, 1, 100000);
-    w.mileage = quantity(e, "mileage", D::Length, w.mileage, 1.0, 1e8);
-    w.interval = quantity(e, "interval", D::Length, w.interval, 1e-4, 1e-2);
-    w.symmetricWheelsets = flag(e, "symmetric-wheelsets", w.symmetricWheelsets);
-    w.symmetricWheels = flag(e, "symmetric-wheels", w.symmetricWheels);
-    w.interruptOnDegeneration = flag(e, "interrupt-on-degeneration", w.interruptOnDegeneration);
+    w.iterations = e.integer("iterations", w.iterations, 1, 1000);
+    w.steps = e.integer("steps", w.steps, 1, 100000);
+    w.mileage = e.quantity("mileage", D::Length, w.mileage, 1.0, 1e8);
+    w.interval = e.quantity("interval", D::Length, w.interval, 1e-4, 1e-2);
+    w.symmetricWheelsets = e.flag("symmetric-wheelsets", w.symmetricWheelsets);
+    w.symmetricWheels = e.flag("symmetric-wheels", w.symmetricWheels);
+    w.interruptOnDegeneration = e.flag("interrupt-on-degeneration", w.interruptOnDegeneration);
     w.model = e.text("model", w.model);
     for (const XmlElement& p : e.children("parameter")) {
         p.allowAttributes({"name", "value"});
@@ -146,26 +104,19 @@ WearSettings wear(const XmlElement& e, const WearSettings& base) {
     return w;
 }
 
-// The reference manual's sample values (16.1.2.2).
-ContactModel defaultContact() {
-    ContactModel m;
-    m.material = {2.1e11, 0.27};
-    m.kikPiotrowski.dampingRatio = 1e-3;
-    return m;
-}
-
+// Defaults: the reference manual's sample values (16.1.2.2), as vehicle runs use them.
 ContactModel contact(const XmlElement& e) {
     e.allowAttributes({"youngs-modulus", "poisson-ratio", "strip-width", "min-strips", "elements",
                        "interpenetration-factor", "damping-ratio"});
-    ContactModel m;
-    m.material.youngsModulus = quantity(e, "youngs-modulus", D::Pressure, 2.1e11, 1e10, 1e12);
-    m.material.poissonRatio = e.number("poisson-ratio", 0.27, 0.0, 0.5);
+    ContactModel m = RunSettings::defaultContact();
+    m.material.youngsModulus = e.quantity("youngs-modulus", D::Pressure, m.material.youngsModulus, 1e10, 1e12);
+    m.material.poissonRatio = e.number("poisson-ratio", m.material.poissonRatio, 0.0, 0.5);
     auto& kp = m.kikPiotrowski;
-    kp.stripWidth = quantity(e, "strip-width", D::Length, 5e-3, 1e-4, 0.05);
-    kp.minStrips = count(e, "min-strips", 20, 4, kMaxStrips);
-    kp.elementsPerStrip = count(e, "elements", 20, 4, kMaxElementsPerStrip);
-    kp.interpenetrationFactor = e.number("interpenetration-factor", 0.55, 0.1, 1.0);
-    kp.dampingRatio = quantity(e, "damping-ratio", D::Time, 1e-3, 0.0, 0.1);
+    kp.stripWidth = e.quantity("strip-width", D::Length, kp.stripWidth, 1e-4, 0.05);
+    kp.minStrips = e.integer("min-strips", kp.minStrips, 4, kMaxStrips);
+    kp.elementsPerStrip = e.integer("elements", kp.elementsPerStrip, 4, kMaxElementsPerStrip);
+    kp.interpenetrationFactor = e.number("interpenetration-factor", kp.interpenetrationFactor, 0.1, 1.0);
+    kp.dampingRatio = e.quantity("damping-ratio", D::Time, kp.dampingRatio, 0.0, 0.1);
     return m;
 }
 
@@ -178,7 +129,7 @@ FinishCondition finish(const XmlElement& e) {
     const bool isUpper = std::find(upper.begin(), upper.end(), f.parameter) != upper.end();
     if (!isLower && !isUpper) e.fail("expected one of Sd, Sh, qR, Tw, St, dSd, dSt", "parameter");
     f.below = isLower;
-    f.limit = quantity(e, isLower ? "below" : "above", D::Length);
+    f.limit = e.quantity(isLower ? "below" : "above", D::Length);
     return f;
 }
 
@@ -209,26 +160,26 @@ WheelWearProject readWheelWearProject(const std::string& path) {
         q->allowAttributes(allowed);
         // The quick setting takes the project's wear settings and replaces what it names.
         WearSettings quick = p.wear;
-        quick.iterations = count(*q, "iterations", quick.iterations, 1, 1000);
-        quick.steps = count(*q, "steps", quick.steps, 1, 100000);
-        quick.mileage = quantity(*q, "mileage", D::Length, quick.mileage, 1.0, 1e8);
+        quick.iterations = q->integer("iterations", quick.iterations, 1, 1000);
+        quick.steps = q->integer("steps", quick.steps, 1, 100000);
+        quick.mileage = q->quantity("mileage", D::Length, quick.mileage, 1.0, 1e8);
         p.quick = quick;
-        if (q->text("wear-length")) p.quickWearLength = quantity(*q, "wear-length", D::Length, 0.0, 1.0, 1e5);
+        if (q->text("wear-length")) p.quickWearLength = q->quantity("wear-length", D::Length, 0.0, 1.0, 1e5);
     }
     if (const auto c = root.child("contact")) p.contact = contact(*c);
-    else p.contact = defaultContact();
+    else p.contact = RunSettings::defaultContact();
     for (const XmlElement& f : root.children("finish")) p.finish.push_back(finish(f));
     if (const auto r = root.child("results")) {
         r->allowAttributes({"directory", "save-every", "wear-depth", "records-per-revolution"});
         r->allowChildren({"rcf"});
         if (const auto d = r->text("directory")) p.resultsDirectory = relative(path, *d);
-        p.saveEvery = count(*r, "save-every", 1, 1, 1000000);
-        p.saveWearDepth = flag(*r, "wear-depth", false);
-        p.recordsPerRevolution = count(*r, "records-per-revolution", 4, 1, 360);
+        p.saveEvery = r->integer("save-every", 1, 1, 1000000);
+        p.saveWearDepth = r->flag("wear-depth", false);
+        p.recordsPerRevolution = r->integer("records-per-revolution", 4, 1, 360);
         for (const XmlElement& w : r->children("rcf")) {
             w.allowAttributes({"wheelset", "side"});
             RcfWheels wheels;
-            wheels.wheelset = count(w, "wheelset", 1, 1, 64);
+            wheels.wheelset = w.integer("wheelset", 1, 1, 64);
             const std::string side = w.text("side", "both");
             if (side != "left" && side != "right" && side != "both") w.fail("expected left, right or both", "side");
             wheels.sides = {side != "right", side != "left"};
@@ -237,7 +188,7 @@ WheelWearProject readWheelWearProject(const std::string& path) {
     }
     if (const auto t = root.child("threads")) {
         t->allowAttributes({"value"});
-        p.threads = count(*t, "value", 0, 0, 256);
+        p.threads = t->integer("value", 0, 0, 256);
     }
     makeWearModel(p.wear.model, p.wear.parameters, path, root.child("wear") ? root.child("wear")->line() : 0);
     return p;

@@ -66,13 +66,5 @@ std::vector<double> parseRange(const std::string& text, const std::string& what)
     return out;
 }
 
-double parseSlope(const std::string& text, const std::string& what) {
-    const auto colon = text.find(':');
-    if (colon == std::string::npos) return parseNumber(text, what);
-    const double a = parseNumber(text.substr(0, colon), what);
-    const double b = parseNumber(text.substr(colon + 1), what);
-    if (b == 0.0) throw Error("slope with a zero denominator: '" + text + "'", "", 0, what);
-    return a / b;
-}
 
 }  // namespace railwear::cli

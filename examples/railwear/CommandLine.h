@@ -34,9 +34,9 @@ private:
 };
 
 using io::parseNumber;
+using io::parseSlope;
+
 /// "start:step:end" (inclusive of end within rounding), or a single value.
 std::vector<double> parseRange(const std::string& text, const std::string& what);
-/// A slope "1:40" or a plain number "0.025".
-double parseSlope(const std::string& text, const std::string& what);
 
 }  // namespace railwear::cli

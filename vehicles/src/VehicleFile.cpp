@@ -125,17 +125,7 @@ struct Reader {
         VehicleTrack t;
         t.gauge = f.value("gauge", D::Length, t.gauge);
         t.measuringDepth = f.value("gauge-depth", D::Length, t.measuringDepth);
-        if (const auto s = e.text("inclination")) {
-            const auto colon = s->find(':');
-            try {
-                t.inclination = colon == std::string::npos
-                                    ? io::parseNumber(*s, "inclination")
-                                    : io::parseNumber(s->substr(0, colon), "inclination") /
-                                          io::parseNumber(s->substr(colon + 1), "inclination");
-            } catch (const Error&) {
-                e.fail("expected a slope such as 1:40", "inclination");
-            }
-        }
+        t.inclination = e.slope("inclination", t.inclination);
         t.rail = f.name("rail", t.rail);
         t.friction = f.value("friction", D::Dimensionless, t.friction);
         return t;

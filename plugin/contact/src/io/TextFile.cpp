@@ -74,6 +74,14 @@ double parseNumber(const std::string& text, const std::string& what) {
     return v;
 }
 
+double parseSlope(const std::string& text, const std::string& what) {
+    const auto colon = text.find(':');
+    if (colon == std::string::npos) return parseNumber(text, what);
+    const double a = parseNumber(text.substr(0, colon), what), b = parseNumber(text.substr(colon + 1), what);
+    if (b == 0.0) throw Error("expected a slope such as 1:40, found '" + text + "' (zero denominator)", "", 0, what);
+    return a / b;
+}
+
 std::string lower(std::string_view s) {
     std::string out(s);
     for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

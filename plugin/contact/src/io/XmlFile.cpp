@@ -2,6 +2,8 @@
 
 #include <tinyxml2.h>
 
+#include <cmath>
+
 #include "railwear/contact/Error.h"
 #include "railwear/contact/TextFile.h"
 
@@ -72,6 +74,47 @@ double XmlElement::number(const std::string& attribute, double fallback, double 
                  std::to_string(high) + "]",
              attribute);
     return v;
+}
+
+int XmlElement::integer(const std::string& attribute, int fallback, int low, int high) const {
+    const double v = number(attribute, fallback, low, high);
+    if (v != std::floor(v)) fail("expected a whole number", attribute);
+    return static_cast<int>(v);
+}
+
+bool XmlElement::flag(const std::string& attribute, bool fallback) const {
+    const auto t = text(attribute);
+    if (!t) return fallback;
+    if (*t == "true" || *t == "on") return true;
+    if (*t == "false" || *t == "off") return false;
+    fail("expected true or false", attribute);
+}
+
+double XmlElement::quantity(const std::string& attribute, Dimension dimension) const {
+    try {
+        return parseQuantity(requiredText(attribute), dimension, attribute);
+    } catch (const Error& e) {
+        fail(e.message(), attribute);
+    }
+}
+
+double XmlElement::quantity(const std::string& attribute, Dimension dimension, double fallback, double low,
+                            double high) const {
+    if (!text(attribute)) return fallback;
+    const double v = quantity(attribute, dimension);
+    if (!(v >= low && v <= high))
+        fail("value out of range [" + std::to_string(low) + ", " + std::to_string(high) + "] " + siUnit(dimension), attribute);
+    return v;
+}
+
+double XmlElement::slope(const std::string& attribute, double fallback) const {
+    const auto t = text(attribute);
+    if (!t) return fallback;
+    try {
+        return parseSlope(*t, attribute);
+    } catch (const Error& e) {
+        fail(e.message(), attribute);
+    }
 }
 
 std::optional<XmlElement> XmlElement::child(const std::string& name) const {

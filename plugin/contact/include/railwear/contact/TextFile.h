@@ -28,6 +28,10 @@ bool parseLeadingNumbers(std::string_view s, std::vector<double>& out);
 /// The whole of `text` as one finite number. @throws Error naming `what` otherwise.
 double parseNumber(const std::string& text, const std::string& what);
 
+/// A slope written "1:40" or as a number (0.025). @throws Error naming `what` for anything else,
+/// a zero denominator included.
+double parseSlope(const std::string& text, const std::string& what);
+
 /// Lower-case copy.
 std::string lower(std::string_view s);
 

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "railwear/contact/Quantity.h"
+
 namespace tinyxml2 {
 class XMLDocument;
 class XMLElement;
@@ -38,6 +40,17 @@ public:
     double requiredNumber(const std::string& attribute) const;
     /// A number that must lie in [low, high].
     double number(const std::string& attribute, double fallback, double low, double high) const;
+    /// A whole number in [low, high].
+    int integer(const std::string& attribute, int fallback, int low, int high) const;
+    /// true/on or false/off.
+    bool flag(const std::string& attribute, bool fallback) const;
+    /// A quantity with its unit ("12 mm"; a bare number is SI), in SI (Quantity.h).
+    double quantity(const std::string& attribute, Dimension dimension) const;
+    /// A quantity that must lie in [low, high] (SI).
+    double quantity(const std::string& attribute, Dimension dimension, double fallback, double low,
+                    double high) const;
+    /// A slope, "1:40" or 0.025.
+    double slope(const std::string& attribute, double fallback) const;
 
     std::optional<XmlElement> child(const std::string& name) const;
     std::vector<XmlElement> children(const std::string& name) const;
