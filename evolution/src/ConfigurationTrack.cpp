@@ -44,19 +44,15 @@ Profile railProfile(const std::string& name, const std::string& projectFile) {
 
 std::shared_ptr<Track> configurationTrack(const WearConfiguration& c, const std::string& projectFile, double extra) {
     const double length = std::max(c.trackLength, c.length) + extra;
-    // Cant heights turn into angles over the distance between the rail centres.
-    TrackLayout layout = TrackLayout::curves(c.curves, length, c.gauge.gauge + 0.07);
+    TrackLayout layout = TrackLayout::curves(c.curves, length, cantBase(c.gauge));
     auto track = std::make_shared<Track>(Track{std::move(layout),
                                                Rails{railProfile(c.railLeft, projectFile),
                                                      railProfile(c.railRight, projectFile), c.gauge, c.friction},
                                                {}, c.trackModel, {}});
     if (c.irregularities == "file") {
         track->irregularities = Irregularities::read(c.irregularityFile, 20.0);
-    } else if (c.irregularities != "none") {
-        IrregularityGeneration g;
-        g.length = length;
-        g.seed = c.seed;
-        track->irregularities = Irregularities::generate(IrregularitySpectrum::byName(c.irregularities), g);
+    } else {
+        track->irregularities = Irregularities::named(c.irregularities, length, c.seed);
     }
     return track;
 }

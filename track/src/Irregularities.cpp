@@ -90,6 +90,14 @@ Irregularities::Irregularities(double start, double step,
     }
 }
 
+Irregularities Irregularities::named(const std::string& spectrum, double length, std::uint64_t seed) {
+    if (spectrum == "none") return {};
+    IrregularityGeneration g;
+    g.length = length;
+    g.seed = seed;
+    return generate(IrregularitySpectrum::byName(spectrum), g);
+}
+
 Irregularities Irregularities::generate(const IrregularitySpectrum& spectrum,
                                         const IrregularityGeneration& o) {
     const double shortest = o.shortestWavelength > 0.0 ? o.shortestWavelength : spectrum.shortestWavelength();

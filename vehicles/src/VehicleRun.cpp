@@ -73,15 +73,9 @@ std::shared_ptr<Track> makeRunTrack(const VehicleDescription& vehicle, const Run
         c.arc = run.length - c.leadTangent - c.entryTransition - c.exitTransition - 20.0;
         c.smoothing = 8.0;
         if (c.arc <= 0.0) throw Error("the track is too short for a curve (needs more than 170 m)", "", 0, "length");
-        // Cant heights turn into angles over the distance between the rail centres.
-        track->layout = TrackLayout::curves({c}, run.length, t.gauge + 0.07);
+        track->layout = TrackLayout::curves({c}, run.length, cantBase(track->rails.gauge));
     }
-    if (run.irregularities != "none") {
-        IrregularityGeneration g;
-        g.length = run.length;
-        g.seed = run.seed;
-        track->irregularities = Irregularities::generate(IrregularitySpectrum::byName(run.irregularities), g);
-    }
+    track->irregularities = Irregularities::named(run.irregularities, run.length, run.seed);
     return track;
 }
 

@@ -61,6 +61,10 @@ public:
     static Irregularities generate(const IrregularitySpectrum& spectrum,
                                    const IrregularityGeneration& options);
 
+    /// By spectrum name (IrregularitySpectrum::byName), none for "none": what runs and projects
+    /// name, over `length` [m] with `seed`.
+    static Irregularities named(const std::string& spectrum, double length, std::uint64_t seed);
+
     /// Reads the CSV format above; `fadeIn` [m] as for generated irregularities.
     /// @throws Error naming the file and line of bad data
     static Irregularities read(const std::string& path, double fadeIn = 0.0);

@@ -45,6 +45,10 @@ struct InertialRailParameters {
 
 enum class TrackModel { RigidRails, InertialRails };
 
+/// The distance over which cant heights turn into angles: between the rail centres, the gauge
+/// plus a rail head (70 mm) [m].
+inline double cantBase(const TrackGauge& gauge) { return gauge.gauge + 0.07; }
+
 struct Track {
     TrackLayout layout;
     Rails rails;
