@@ -3,6 +3,7 @@
 # → vehicles → evolution.
 railwear_add_library(railwear_evolution evolution
   src/ConfigurationTrack.cpp
+  src/ExactNumbers.cpp
   src/RcfRecorder.cpp
   src/SvgPlot.cpp
   src/WearTask.cpp

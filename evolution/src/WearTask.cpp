@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "ExactNumbers.h"
 #include "railwear/contact/Error.h"
 
 namespace railwear::detail {
@@ -12,11 +13,7 @@ constexpr double kAccuracy = 1e-4;  // as railwear simulate
 
 void write(std::ostringstream& out, const SimTK::Vector& v) {
     out << v.size();
-    char buf[40];
-    for (int i = 0; i < v.size(); ++i) {
-        std::snprintf(buf, sizeof buf, " %a", v[i]);
-        out << buf;
-    }
+    for (int i = 0; i < v.size(); ++i) out << exact(v[i]);
     out << "\n";
 }
 
@@ -24,11 +21,7 @@ void read(std::istringstream& in, SimTK::Vector& v) {
     int n = 0;
     in >> n;
     if (!in || n != v.size()) throw Error("the saved state does not fit this project (different model)");
-    for (int i = 0; i < n; ++i) {
-        std::string t;
-        in >> t;
-        v[i] = std::strtod(t.c_str(), nullptr);
-    }
+    for (int i = 0; i < n; ++i) v[i] = readExact(in, "a run's state");
 }
 
 }  // namespace
@@ -76,9 +69,7 @@ void WearTask::clearWear() {
 std::string WearTask::state() const {
     const SimTK::State& s = integrator_->getState();
     std::ostringstream out;
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%a\n", s.getTime());
-    out << buf;
+    out << exact(s.getTime()) << "\n";
     write(out, s.getQ());
     write(out, s.getU());
     write(out, s.getZ());
@@ -88,9 +79,7 @@ std::string WearTask::state() const {
 void WearTask::restore(const std::string& text) {
     SimTK::State s = integrator_->getState();
     std::istringstream in(text);
-    std::string t;
-    in >> t;
-    s.setTime(std::strtod(t.c_str(), nullptr));
+    s.setTime(readExact(in, "a run's state"));
     read(in, s.updQ());
     read(in, s.updU());
     read(in, s.updZ());

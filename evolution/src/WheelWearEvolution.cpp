@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "ConfigurationTrack.h"
+#include "ExactNumbers.h"
 #include "WearTask.h"
 #include "railwear/contact/AtomicFile.h"
 #include "railwear/contact/Error.h"
@@ -68,15 +69,9 @@ std::string stepName(int step) {
 // Profiles exactly, as hexadecimal floating point.
 void writeProfiles(std::ostringstream& out, const std::vector<Profile>& profiles) {
     out << "profiles " << profiles.size() << "\n";
-    char b[80];
     for (const Profile& p : profiles) {
-        out << p.points().size() << " " << (p.flangeBack() ? 1 : 0);
-        std::snprintf(b, sizeof b, " %a\n", p.flangeBack().value_or(0.0));
-        out << b;
-        for (const Eigen::Vector2d& q : p.points()) {
-            std::snprintf(b, sizeof b, "%a %a\n", q.x(), q.y());
-            out << b;
-        }
+        out << p.points().size() << " " << (p.flangeBack() ? 1 : 0) << detail::exact(p.flangeBack().value_or(0.0)) << "\n";
+        for (const Eigen::Vector2d& q : p.points()) out << detail::exact(q.x()) << detail::exact(q.y()) << "\n";
     }
 }
 
@@ -89,16 +84,16 @@ std::vector<Profile> readProfiles(std::istringstream& in, const std::vector<Prof
     for (std::size_t k = 0; k < n; ++k) {
         std::size_t count = 0;
         int hasBack = 0;
-        std::string back;
-        in >> count >> hasBack >> back;
+        in >> count >> hasBack;
+        const double back = detail::readExact(in, "a profile");
+        if (!in || count < 4) throw Error("the state file is damaged (profile " + std::to_string(k + 1) + ")");
         std::vector<Eigen::Vector2d> pts(count);
         for (auto& q : pts) {
-            std::string y, z;
-            in >> y >> z;
-            q = {std::strtod(y.c_str(), nullptr), std::strtod(z.c_str(), nullptr)};
+            const double y = detail::readExact(in, "a profile");
+            q = {y, detail::readExact(in, "a profile")};
         }
         Profile p(ProfileKind::Wheel, std::move(pts), like[k].name());
-        if (hasBack) p.setFlangeBack(std::strtod(back.c_str(), nullptr));
+        if (hasBack) p.setFlangeBack(back);
         out.push_back(std::move(p));
     }
     return out;
