@@ -19,6 +19,7 @@
 
 #include "ConfigurationTrack.h"
 #include "ExactNumbers.h"
+#include "ResultsLayout.h"
 #include "WearTask.h"
 #include "railwear/contact/AtomicFile.h"
 #include "railwear/contact/Error.h"
@@ -32,11 +33,17 @@ namespace railwear {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::depthFile;
+using detail::kParametersFile;
+using detail::kParametersHeader;
+using detail::profileFile;
+using detail::sideName;
+using detail::stepName;
 using detail::WearTask;
+using detail::wheelName;
 
 constexpr double kSampleInterval = 1e-3;  // wear sampling [s]
 constexpr const char* kStateFile = "state.rwstate";
-constexpr const char* kCsvHeader = "step,mileage_km,wheelset,side,Sd_mm,Sh_mm,qR_mm,Tw_mm,St_mm,dSd_mm,dSt_mm\n";
 
 // The CSV and the log grow by appending (rewriting them at every step would cost I/O growing with
 // the square of the step count); the state file records their lengths, and --continue cuts them
@@ -57,14 +64,6 @@ void cutBack(const fs::path& path, std::uintmax_t size) {
 }
 
 double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-const char* sideName(int m) { return m == 0 ? "left" : "right"; }
-
-std::string stepName(int step) {
-    char b[32];
-    std::snprintf(b, sizeof b, "step-%06d", step);
-    return b;
-}
 
 // Profiles exactly, as hexadecimal floating point.
 void writeProfiles(std::ostringstream& out, const std::vector<Profile>& profiles) {
@@ -327,10 +326,9 @@ struct Evolution {
     // The saved step: its profiles (atomically), then its rows appended to the CSV, then the log.
     void record(int step, const std::vector<WheelControlParameters>& p) {
         const fs::path out(options.out);
-        const fs::path dir = out / "profiles" / stepName(step);
-        fs::create_directories(dir);
+        fs::create_directories(out / "profiles" / stepName(step));
         for (std::size_t w = 0; w < current.size(); ++w)
-            writeProfile((dir / ("ws" + std::to_string(w / 2 + 1) + "-" + sideName(w % 2) + ".prf")).string(), current[w]);
+            writeProfile(profileFile(out, step, static_cast<int>(w / 2 + 1), static_cast<int>(w % 2)).string(), current[w]);
         std::string rows;
         char b[256];
         for (std::size_t w = 0; w < p.size(); ++w) {
@@ -340,7 +338,7 @@ struct Evolution {
                           1e3 * p[w].dSt.value_or(0.0));
             rows += b;
         }
-        append(out / "control-parameters.csv", rows);
+        append(out / kParametersFile, rows);
         csvBytes += rows.size();
         flushLog();
     }
@@ -355,9 +353,9 @@ struct Evolution {
     void startFiles() {
         const fs::path out(options.out);
         fs::remove(out / kStateFile);
-        writeFileAtomically((out / "control-parameters.csv").string(), kCsvHeader);
+        writeFileAtomically((out / kParametersFile).string(), kParametersHeader);
         writeFileAtomically((out / "run.log").string(), "");
-        csvBytes = std::char_traits<char>::length(kCsvHeader);
+        csvBytes = std::char_traits<char>::length(kParametersHeader);
     }
 
     // The RCF records of the step just run: rcf/step-NNNNNN/<configuration>-<speed>-wsK-side.csv.
@@ -377,15 +375,15 @@ struct Evolution {
                 const auto rows = recorder->take();
                 for (int m = 0; m < 2; ++m)
                     if (!rows[m].empty())
-                        writeFileAtomically((dir / (slug + "-ws" + std::to_string(k + 1) + "-" + sideName(m) + ".csv")).string(),
+                        writeFileAtomically((dir / (slug + "-" + wheelName(k + 1, m) + ".csv")).string(),
                                             detail::kRcfHeader + rows[m]);
             }
         }
     }
 
     void writeDepth(int step, const std::vector<Profile>& before) {
-        const fs::path dir = fs::path(options.out) / "wear-depth";
-        fs::create_directories(dir);
+        const fs::path file = depthFile(options.out, step);
+        fs::create_directories(file.parent_path());
         std::string text = "wheel,arc_mm,step_depth_mm,total_depth_mm\n";
         char b[128];
         for (std::size_t w = 0; w < current.size(); ++w)
@@ -400,7 +398,7 @@ struct Evolution {
                               1e3 * (depthTo(current[w]) - depthTo(before[w])), 1e3 * depthTo(current[w]));
                 text += b;
             }
-        writeFileAtomically((dir / (stepName(step) + ".csv")).string(), text);
+        writeFileAtomically(file.string(), text);
     }
 
     std::optional<std::string> finished(const std::vector<WheelControlParameters>& p) const {
@@ -476,7 +474,7 @@ struct Evolution {
         boundary.assign(count, {});
         for (std::string& b : boundary)
             for (int row = 0; row < 4 && std::getline(in, line); ++row) b += line + "\n";
-        cutBack(out / "control-parameters.csv", csvBytes);
+        cutBack(out / kParametersFile, csvBytes);
         cutBack(out / "run.log", logBytes);
         return at;
     }

@@ -6,10 +6,12 @@
 #include <map>
 #include <sstream>
 
+#include "ResultsLayout.h"
 #include "SvgPlot.h"
 #include "railwear/contact/AtomicFile.h"
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
+#include "railwear/contact/TextFile.h"
 
 namespace railwear {
 namespace {
@@ -28,13 +30,22 @@ constexpr const char* kParameterNames[] = {"Sd", "Sh", "qR", "Tw", "St", "dSd", 
 
 using Wheel = std::pair<int, std::string>;  // (wheelset, side)
 
-std::string wheelName(const Wheel& w) { return "ws" + std::to_string(w.first) + "-" + w.second; }
+std::string wheelName(const Wheel& w) { return detail::wheelName(w.first, w.second == "left" ? 0 : 1); }
 
 std::vector<std::string> fields(const std::string& line) {
     std::vector<std::string> out;
     std::istringstream in(line);
     for (std::string f; std::getline(in, f, ',');) out.push_back(f);
     return out;
+}
+
+// A numeric field of line `number` of `path`. @throws Error naming both
+double numberAt(const std::string& text, const fs::path& path, int number) {
+    try {
+        return io::parseNumber(text, "");
+    } catch (const Error& e) {
+        throw Error(e.message(), path.string(), number);
+    }
 }
 
 std::map<Wheel, std::vector<ParameterRow>> readParameters(const fs::path& path) {
@@ -46,13 +57,10 @@ std::map<Wheel, std::vector<ParameterRow>> readParameters(const fs::path& path) 
     for (int number = 2; std::getline(in, line); ++number) {
         const std::vector<std::string> f = fields(line);
         if (f.size() != 11) throw Error("expected 11 comma-separated fields", path.string(), number);
-        try {
-            ParameterRow r{std::stoi(f[0]), std::stod(f[1]), {}};
-            for (int k = 0; k < 7; ++k) r.values[k] = std::stod(f[4 + k]);
-            rows[{std::stoi(f[2]), f[3]}].push_back(r);
-        } catch (const std::logic_error&) {
-            throw Error("expected numbers in the fields other than side", path.string(), number);
-        }
+        if (f[3] != "left" && f[3] != "right") throw Error("expected the side left or right", path.string(), number);
+        ParameterRow r{static_cast<int>(numberAt(f[0], path, number)), numberAt(f[1], path, number), {}};
+        for (int k = 0; k < 7; ++k) r.values[k] = numberAt(f[4 + k], path, number);
+        rows[{static_cast<int>(numberAt(f[2], path, number)), f[3]}].push_back(r);
     }
     if (rows.empty()) throw Error("no rows", path.string());
     return rows;
@@ -71,8 +79,8 @@ std::map<std::string, PlotSeries> readDepth(const fs::path& path, const std::map
         if (p == fresh.end()) throw Error("expected wheel,arc_mm,step_depth_mm,total_depth_mm of a known wheel", path.string(), number);
         PlotSeries& s = out[f[0]];
         s.name = f[0];
-        s.x.push_back(1e3 * p->second.position(1e-3 * std::stod(f[1])).x());
-        s.y.push_back(std::stod(f[3]));
+        s.x.push_back(1e3 * p->second.position(1e-3 * numberAt(f[1], path, number)).x());
+        s.y.push_back(numberAt(f[3], path, number));
     }
     return out;
 }
@@ -81,12 +89,6 @@ PlotSeries outline(const Profile& p, const std::string& name, bool dashed) {
     PlotSeries s{name, {}, {}, dashed};
     for (const Eigen::Vector2d& q : p.points()) s.x.push_back(1e3 * q.x()), s.y.push_back(1e3 * q.y());
     return s;
-}
-
-std::string stepDirectory(int step) {
-    char b[32];
-    std::snprintf(b, sizeof b, "step-%06d", step);
-    return b;
 }
 
 std::string table(const std::map<Wheel, std::vector<ParameterRow>>& rows) {
@@ -109,14 +111,14 @@ std::string table(const std::map<Wheel, std::vector<ParameterRow>>& rows) {
 
 std::string writeWheelWearReport(const std::string& resultsDir) {
     const fs::path dir(resultsDir);
-    const auto rows = readParameters(dir / "control-parameters.csv");
+    const auto rows = readParameters(dir / detail::kParametersFile);
     const int last = rows.begin()->second.back().step;
     const double mileage = rows.begin()->second.back().mileage;
     std::map<std::string, Profile> fresh, worn;
     for (const auto& [wheel, r] : rows) {
-        const std::string name = wheelName(wheel) + ".prf";
-        fresh.emplace(wheelName(wheel), loadProfile((dir / "profiles" / stepDirectory(0) / name).string(), ProfileKind::Wheel));
-        worn.emplace(wheelName(wheel), loadProfile((dir / "profiles" / stepDirectory(last) / name).string(), ProfileKind::Wheel));
+        const int side = wheel.second == "left" ? 0 : 1;
+        fresh.emplace(wheelName(wheel), loadProfile(detail::profileFile(dir, 0, wheel.first, side).string(), ProfileKind::Wheel));
+        worn.emplace(wheelName(wheel), loadProfile(detail::profileFile(dir, last, wheel.first, side).string(), ProfileKind::Wheel));
     }
     char b[256];
     std::snprintf(b, sizeof b, "Wheel wear after %.0f km (%d wear steps)", mileage, last);
@@ -129,7 +131,7 @@ std::string writeWheelWearReport(const std::string& resultsDir) {
     html += "<h2>Control parameters [mm]</h2>\n" + table(rows);
 
     html += "<h2>Profiles: new and worn</h2>\n";
-    const auto depth = readDepth(dir / "wear-depth" / (stepDirectory(last) + ".csv"), fresh);
+    const auto depth = readDepth(detail::depthFile(dir, last), fresh);
     std::map<int, std::vector<std::string>> wheelsets;
     for (const auto& [wheel, r] : rows) wheelsets[wheel.first].push_back(wheelName(wheel));
     for (const auto& [k, names] : wheelsets) {

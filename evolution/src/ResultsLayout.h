@@ -1,0 +1,37 @@
+#pragma once
+// The layout of a wheel-wear results directory, shared by the run that writes it and the report
+// that reads it (internal header; the public description is in WheelWearEvolution.h).
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace railwear::detail {
+
+inline constexpr const char* kParametersFile = "control-parameters.csv";
+inline constexpr const char* kParametersHeader =
+    "step,mileage_km,wheelset,side,Sd_mm,Sh_mm,qR_mm,Tw_mm,St_mm,dSd_mm,dSt_mm\n";
+
+inline const char* sideName(int side) { return side == 0 ? "left" : "right"; }
+
+/// "step-NNNNNN".
+inline std::string stepName(int step) {
+    char b[32];
+    std::snprintf(b, sizeof b, "step-%06d", step);
+    return b;
+}
+
+/// "wsK-left" for wheelset K (1-based) and side.
+inline std::string wheelName(int wheelset, int side) { return "ws" + std::to_string(wheelset) + "-" + sideName(side); }
+
+/// DIR/profiles/step-NNNNNN/wsK-side.prf
+inline std::filesystem::path profileFile(const std::filesystem::path& dir, int step, int wheelset, int side) {
+    return dir / "profiles" / stepName(step) / (wheelName(wheelset, side) + ".prf");
+}
+
+/// DIR/wear-depth/step-NNNNNN.csv
+inline std::filesystem::path depthFile(const std::filesystem::path& dir, int step) {
+    return dir / "wear-depth" / (stepName(step) + ".csv");
+}
+
+}  // namespace railwear::detail
