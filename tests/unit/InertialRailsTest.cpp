@@ -55,3 +55,30 @@ TEST(InertialRails, EnergyOfWheelsetAndRailsIsConserved) {
     ASSERT_GT(contacts, 10);
     EXPECT_LT(worst, 1e-3 * kMass * 9.81 * lift) << worst << " J";
 }
+
+TEST(InertialRails, ContactDoesNotDependOnWhereTheCarrierRuns) {
+    // In a 300 m curve, rails carried from the wheelset's own station and from 2 m behind it:
+    // undisplaced rails are the track either way, so the loads at the same pose are the same
+    // (taking the carrier's frame as the rails' would shift them by s²/2R = 6.7 mm and yaw them
+    // by s/R = 6.7 mrad).
+    TrackSetup t;
+    CurveParameters c;
+    c.leadTangent = 5.0;
+    c.entryTransition = 10.0;
+    c.arc = 200.0;
+    c.radius = 300.0;
+    c.exitTransition = 10.0;
+    t.layout = TrackLayout::curves({c}, 300.0, 1.5);
+    const double s = 100.0;
+    std::array<double, 2> q{}, y{};
+    for (int k = 0; k < 2; ++k) {
+        FreeWheelset w(t, model(0.0), true, k == 0 ? s : s - 2.0, 0.0);
+        const SimTK::State state = w.start(s, 1e-3, 2e-3, kSpeed, 1.0, -20e-6);
+        w.system.realize(state, SimTK::Stage::Dynamics);
+        q[k] = w.force.getLoads(state).forces[0].Q;
+        y[k] = w.force.getLoads(state).forces[0].Y;
+    }
+    ASSERT_GT(q[0], 1e3);
+    EXPECT_NEAR(q[1] / q[0], 1.0, 1e-6);
+    EXPECT_NEAR(y[1], y[0], 1e-6 * q[0]);
+}

@@ -92,7 +92,13 @@ void WheelsetTrackContact::locate(const Eigen::Matrix3d& rotation, const Eigen::
         const int k = static_cast<int>(side);
         const RailDeviation d = track_->railDeviation(side, out.placement.s);
         WheelsetPose& pose = out.railPose[k];
-        pose = railFrames ? poseRelativeTo((*railFrames)[k], rotation, position) : out.placement.pose;
+        if (railFrames) {
+            const Frame& shift = (*railFrames)[k];
+            const TrackPlacement& p = out.placement;
+            pose = poseRelativeTo({p.rotation * shift.rotation, p.origin + p.rotation * shift.origin}, rotation, position);
+        } else {
+            pose = out.placement.pose;
+        }
         pose.y -= d.lateral;
         pose.z -= d.vertical;
         if (!table_.lookup(pose.y, pose.yaw, out.contact[k]))

@@ -39,10 +39,14 @@ public:
             contact_->locate(toEigen(X_GB.R()), toEigen(X_GB.p()), guess, geometry);
             return;
         }
+        // Each rail's displacement from its carrier, the track frame at the carrier's station:
+        // the carrier runs at the nominal speed, not exactly with this wheelset, so the frame at
+        // the wheelset's own station takes the displacement (locate composes them).
         std::array<Frame, 2> railFrames;
         for (int k = 0; k < 2; ++k) {
-            const SimTK::Transform& X_GR = rails_.rail[k].getBodyTransform(state);
-            railFrames[k] = {toEigen(X_GR.R()), toEigen(X_GR.p())};
+            const SimTK::MobilizedBody& rail = rails_.rail[k];
+            const SimTK::Transform X_CR = ~rail.getParentMobilizedBody().getBodyTransform(state) * rail.getBodyTransform(state);
+            railFrames[k] = {toEigen(X_CR.R()), toEigen(X_CR.p())};
         }
         contact_->locate(toEigen(X_GB.R()), toEigen(X_GB.p()), guess, geometry, &railFrames);
     }

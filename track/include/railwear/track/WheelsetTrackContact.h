@@ -105,9 +105,9 @@ public:
     const ContactTable& table() const { return table_; }
     const WheelRailContact& model() const { return contact_; }
 
-    /// Position level. `railFrames` (optional, inertial rails): for each side the frame that the
-    /// rail carries, which coincides with the track frame when the rail is undisplaced; the
-    /// side's pose is then taken relative to it. @throws Error if a wheel is outside the table's
+    /// Position level. `railFrames` (optional, inertial rails): for each side the rail's
+    /// displacement relative to the track frame (identity when undisplaced), applied to the track
+    /// frame at the wheelset's station; the side's pose is then taken relative to that. @throws Error if a wheel is outside the table's
     /// lateral range (about to derail) or the wheelset beyond the section.
     void locate(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& position, double guess,
                 WheelsetTrackGeometry& out, const std::array<Frame, 2>* railFrames = nullptr) const;
