@@ -4,6 +4,7 @@
 railwear_add_library(railwear_evolution evolution
   src/ConfigurationTrack.cpp
   src/ExactNumbers.cpp
+  src/ProjectXml.cpp
   src/RcfRecorder.cpp
   src/SvgPlot.cpp
   src/WearTask.cpp

@@ -42,18 +42,14 @@ Profile railProfile(const std::string& name, const std::string& projectFile) {
 
 }  // namespace
 
-std::shared_ptr<Track> configurationTrack(const WearConfiguration& c, const std::string& projectFile, double extra) {
-    const double length = std::max(c.trackLength, c.length) + extra;
-    TrackLayout layout = TrackLayout::curves(c.curves, length, cantBase(c.gauge));
+std::shared_ptr<Track> makeTrack(const TrackDescription& d, double length, const std::string& projectFile) {
+    TrackLayout layout = TrackLayout::curves(d.curves, length, cantBase(d.gauge));
     auto track = std::make_shared<Track>(Track{std::move(layout),
-                                               Rails{railProfile(c.railLeft, projectFile),
-                                                     railProfile(c.railRight, projectFile), c.gauge, c.friction},
-                                               {}, c.trackModel, {}});
-    if (c.irregularities == "file") {
-        track->irregularities = Irregularities::read(c.irregularityFile, 20.0);
-    } else {
-        track->irregularities = Irregularities::named(c.irregularities, length, c.seed);
-    }
+                                               Rails{railProfile(d.railLeft, projectFile),
+                                                     railProfile(d.railRight, projectFile), d.gauge, d.friction},
+                                               {}, d.trackModel, {}});
+    track->irregularities = d.irregularities == "file" ? Irregularities::read(d.irregularityFile, 20.0)
+                                                       : Irregularities::named(d.irregularities, length, d.seed);
     return track;
 }
 

@@ -148,7 +148,8 @@ struct Evolution {
                                 std::to_string(half + 5.0) + " m in (half the vehicle and 5 m)", p.file, 0, "wear-start");
             if (c.length - c.wearStart <= 2.0 * half)
                 throw Error("configuration '" + c.name + "': the wear section is shorter than the vehicle", p.file, 0, "length");
-            tracks.push_back(detail::configurationTrack(c, p.file, half + 20.0));
+            // Beyond the configuration's end, room for the front of the vehicle.
+            tracks.push_back(detail::makeTrack(c.track, std::max(c.trackLength, c.length) + half + 20.0, p.file));
         }
         for (const RcfWheels& w : p.rcf)
             if (w.wheelset > wheelsets)

@@ -12,9 +12,7 @@
 #include <vector>
 
 #include "railwear/contact/WheelRailContact.h"
-#include "railwear/track/Irregularities.h"
-#include "railwear/track/Track.h"
-#include "railwear/track/TrackLayout.h"
+#include "railwear/evolution/TrackDescription.h"
 #include "railwear/vehicles/VehicleDescription.h"
 #include "railwear/wear/WearModel.h"
 
@@ -31,14 +29,7 @@ struct WearConfiguration {
     double length = 0.0;         ///< S_i [m], where the run ends
     double wearStart = 0.0;      ///< S_bi [m]
     double trackLength = 0.0;    ///< of the track layout [m]: S_i unless a quick run ends early
-    std::vector<CurveParameters> curves;  ///< none: tangent
-    std::string railLeft = "R65", railRight = "R65";  ///< standard names, files, or R65-worn
-    TrackGauge gauge{1.520, 0.013, 1.0 / 20};
-    std::array<RailFriction, 2> friction;
-    std::string irregularities = "none";  ///< a spectrum name or "file"
-    std::string irregularityFile;
-    std::uint64_t seed = 1;
-    TrackModel trackModel = TrackModel::RigidRails;
+    TrackDescription track;
     std::vector<ConfigurationSpeed> speeds;
     std::optional<std::string> identifierFile;  ///< "Identifiers: From file"
 };
