@@ -57,7 +57,9 @@ void WearTask::advanceTo(double station) {
         const double at = integrator_->getTime();
         char where[96];
         std::snprintf(where, sizeof where, " stopped at t = %.4f s (car body at %.2f m): ", at, start_ + speed_ * at);
-        throw Error(name_ + where + e.what());
+        // Where a wheel climbs its rail the step size shrinks to nothing: say so plainly.
+        const auto derailed = vehicle_->derailment(integrator_->getState());
+        throw Error(name_ + where + (derailed ? *derailed : e.what()));
     }
 }
 

@@ -102,3 +102,24 @@ TEST(WheelsetTrackContact, LeavingTheTableOrTheSectionIsAnError) {
     const Eigen::Vector3d beyond(-3.0, 0.0, 0.46);
     EXPECT_THROW(contact.locate(Eigen::Matrix3d::Identity(), beyond, 0.0, g), Error);
 }
+
+TEST(WheelsetTrackContact, AWheelAtTheEndOfTheTableIsClimbing) {
+    // Centred the wheelset is not climbing; 0.2 mm inside the table's end it is, on the side
+    // it is displaced to (y < 0: to the right, so the right wheel rides up).
+    const auto track = cantedCurve();
+    const Profile wheel = makeS1002();
+    const WheelsetTrackContact contact(track, wheel, wheel, {1.360, 0.070, 0.46}, ContactModel{});
+    WheelsetTrackGeometry g;
+    auto at = [&](double y) {
+        const auto [R, p] = inGround(*track, 5.0, {y, 0.46, 0.0, 0.0});  // on the tangent: no widening
+        contact.locate(R, p, 5.0, g);
+        return contact.climbing(g);
+    };
+    EXPECT_FALSE(at(0.0).has_value());
+    const auto right = at(contact.table().lateralMin() + 0.2e-3);
+    ASSERT_TRUE(right.has_value());
+    EXPECT_NE(right->find("right wheel is climbing"), std::string::npos) << *right;
+    const auto left = at(contact.table().lateralMax() - 0.2e-3);
+    ASSERT_TRUE(left.has_value());
+    EXPECT_NE(left->find("left wheel is climbing"), std::string::npos) << *left;
+}

@@ -148,4 +148,17 @@ void WheelsetTrackContact::solve(const WheelsetTrackGeometry& g, const Eigen::Ve
     }
 }
 
+std::optional<std::string> WheelsetTrackContact::climbing(const WheelsetTrackGeometry& g, double margin) const {
+    for (Side side : {Side::Left, Side::Right}) {
+        const double y = g.railPose[static_cast<int>(side)].y;
+        // Displaced to the left (y > 0) the left wheel rides up its rail, to the right the right.
+        const bool up = y > table_.lateralMax() - margin, down = y < table_.lateralMin() + margin;
+        if (up || down)
+            return "the " + std::string(toString(up ? Side::Left : Side::Right)) + " wheel is climbing its rail at station " +
+                   std::to_string(g.placement.s) + " m (" + mm(y) + " off the " + toString(side) +
+                   " rail's centred position; the contact table ends at " + mm(up ? table_.lateralMax() : table_.lateralMin()) + ")";
+    }
+    return std::nullopt;
+}
+
 }  // namespace railwear

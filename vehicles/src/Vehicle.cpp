@@ -98,6 +98,21 @@ void Vehicle::addWheelset(const std::string& name, double x, double load) {
     wheelsets_.push_back(out);
 }
 
+std::optional<std::string> Vehicle::derailment(const SimTK::State& state) const {
+    SimTK::State s = state;
+    try {
+        system_.system.realize(s, SimTK::Stage::Position);
+    } catch (const Error& e) {
+        return std::string(e.what());  // the contact found the wheelset off its table
+    }
+    for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
+        const WheelRailForce& f = wheelsets_[k].force;
+        if (const auto d = f.getContact().climbing(f.getGeometry(s)))
+            return "wheelset " + std::to_string(k + 1) + " derails: " + *d;
+    }
+    return std::nullopt;
+}
+
 std::shared_ptr<WheelsetTrackContact> Vehicle::ownContact() const {
     const WheelsetData& w = description_.wheelset;
     const std::string& file = description_.file;

@@ -115,7 +115,8 @@ RunResult runVehicle(const VehicleDescription& description, const RunSettings& r
         const double t = integrator.getState().getTime();
         char where[96];
         std::snprintf(where, sizeof where, "the run stopped at t = %.4f s (car body at %.2f m): ", t, vehicle.start() + run.speed * t);
-        result.failure = where + std::string(e.what());
+        const auto derailed = vehicle.derailment(integrator.getState());
+        result.failure = where + (derailed ? *derailed : std::string(e.what()));
     }
     result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
     result.simulated = integrator.getState().getTime();  // less than asked where the run failed

@@ -15,6 +15,8 @@
 
 #include <array>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "railwear/contact/ContactTable.h"
 #include "railwear/contact/WheelRailContact.h"
@@ -99,6 +101,11 @@ public:
     /// Both wheels at once, one table rebuild.
     void setWheelProfiles(const Profile& left, const Profile& right);
     void setRailProfile(Side side, const Profile& profile);
+
+    /// Whether a wheel of the located wheelset is climbing its rail: its pose within `margin`
+    /// [m] of the end of the contact table. Describes it (side, lateral position) if so — an
+    /// integrator that cannot go on there has met a derailment.
+    std::optional<std::string> climbing(const WheelsetTrackGeometry& g, double margin = 0.5e-3) const;
 
     const Track& track() const { return *track_; }
     const WheelsetContactGeometry& geometry() const { return geometry_; }

@@ -66,6 +66,9 @@ public:
 
     const VehicleDescription& description() const { return description_; }
     const std::vector<VehicleWheelset>& wheelsets() const { return wheelsets_; }
+    /// A wheel climbing its rail at `state` (WheelsetTrackContact::climbing), naming the
+    /// wheelset; what to report when the integrator cannot go on.
+    std::optional<std::string> derailment(const SimTK::State& state) const;
     const std::vector<VehicleSpring>& springs() const { return springs_; }
     const SimTK::MobilizedBody& carBody() const { return bodies_.front().body; }
     double mass() const { return mass_; }
