@@ -5,6 +5,9 @@ railwear_add_library(railwear_evolution evolution
   src/ConfigurationTrack.cpp
   src/ExactNumbers.cpp
   src/ProjectXml.cpp
+  src/RailWearEvolution.cpp
+  src/RailWearProject.cpp
+  src/ResultsFiles.cpp
   src/RcfRecorder.cpp
   src/SvgPlot.cpp
   src/WearTask.cpp

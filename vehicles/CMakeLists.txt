@@ -6,6 +6,7 @@ railwear_add_library(railwear_vehicles vehicles
   src/SpeedControl.cpp
   src/SuspensionElement.cpp
   src/Vehicle.cpp
+  src/VehicleDescription.cpp
   src/VehicleFile.cpp
   src/VehicleRun.cpp
 )

@@ -28,12 +28,13 @@ void read(std::istringstream& in, SimTK::Vector& v) {
 
 WearTask::WearTask(std::string name, const VehicleDescription& vehicle, std::shared_ptr<const Track> track,
                    const ContactModel& contact, std::vector<std::shared_ptr<WheelsetTrackContact>> contacts,
-                   const WearModel& model, double speed, double start, double interval, double width,
+                   const WearModel* wheelModel, const WearModel* railModel, double speed, double start,
+                   double interval, double width,
                    WearSection section, const Rcf& rcf)
     : name_(std::move(name)), speed_(speed), start_(start) {
     vehicle_ = std::make_unique<Vehicle>(system_, vehicle, std::move(track), contact, start, speed, std::move(contacts));
     for (const VehicleWheelset& w : vehicle_->wheelsets()) {
-        recorders_.push_back(std::make_unique<WearRecorder>(w.force, &model, nullptr, width, section));
+        recorders_.push_back(std::make_unique<WearRecorder>(w.force, wheelModel, railModel, width, section));
         system_.system.addEventReporter(new ContactReporter(w.force, *recorders_.back(), interval));
     }
     for (const auto& [k, sides] : rcf.wheels) {

@@ -23,11 +23,13 @@ public:
     };
 
     /// The vehicle starts at station `start` (car body) on `track` with the shared `contacts`;
-    /// wear is sampled every `interval` [s] into histograms of bins `width` [m] wide.
+    /// wear is sampled every `interval` [s] into histograms of bins `width` [m] wide, of the
+    /// wheels with `wheelModel`, of the rails with `railModel` (null: not booked).
     /// `name` (configuration and speed) names the run in errors.
     WearTask(std::string name, const VehicleDescription& vehicle, std::shared_ptr<const Track> track,
              const ContactModel& contact, std::vector<std::shared_ptr<WheelsetTrackContact>> contacts,
-             const WearModel& model, double speed, double start, double interval, double width,
+             const WearModel* wheelModel, const WearModel* railModel, double speed, double start,
+             double interval, double width,
              WearSection section, const Rcf& rcf);
 
     /// Integrates until the car body reaches station s (at the constant speed).

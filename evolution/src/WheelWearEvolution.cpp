@@ -19,6 +19,7 @@
 
 #include "ConfigurationTrack.h"
 #include "ExactNumbers.h"
+#include "ResultsFiles.h"
 #include "ResultsLayout.h"
 #include "WearTask.h"
 #include "railwear/contact/AtomicFile.h"
@@ -33,6 +34,8 @@ namespace railwear {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::append;
+using detail::cutBack;
 using detail::depthFile;
 using detail::kParametersFile;
 using detail::kParametersHeader;
@@ -45,58 +48,7 @@ using detail::wheelName;
 constexpr double kSampleInterval = 1e-3;  // wear sampling [s]
 constexpr const char* kStateFile = "state.rwstate";
 
-// The CSV and the log grow by appending (rewriting them at every step would cost I/O growing with
-// the square of the step count); the state file records their lengths, and --continue cuts them
-// back to those, so what an interrupted append left is dropped.
-void append(const fs::path& path, const std::string& text) {
-    std::ofstream f(path, std::ios::app | std::ios::binary);
-    f << text;
-    f.flush();
-    if (!f) throw Error("cannot append to the file", path.string());
-}
-
-void cutBack(const fs::path& path, std::uintmax_t size) {
-    std::error_code ec;
-    if (!fs::exists(path) || fs::file_size(path) < size)
-        throw Error("the results file is shorter than the state file says: it was changed after the run", path.string());
-    fs::resize_file(path, size, ec);
-    if (ec) throw Error("cannot cut the file back to its saved length: " + ec.message(), path.string());
-}
-
 double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-// Profiles exactly, as hexadecimal floating point.
-void writeProfiles(std::ostringstream& out, const std::vector<Profile>& profiles) {
-    out << "profiles " << profiles.size() << "\n";
-    for (const Profile& p : profiles) {
-        out << p.points().size() << " " << (p.flangeBack() ? 1 : 0) << detail::exact(p.flangeBack().value_or(0.0)) << "\n";
-        for (const Eigen::Vector2d& q : p.points()) out << detail::exact(q.x()) << detail::exact(q.y()) << "\n";
-    }
-}
-
-std::vector<Profile> readProfiles(std::istringstream& in, const std::vector<Profile>& like) {
-    std::string word;
-    std::size_t n = 0;
-    in >> word >> n;
-    if (word != "profiles" || n != like.size()) throw Error("the state file does not fit this project (profiles)");
-    std::vector<Profile> out;
-    for (std::size_t k = 0; k < n; ++k) {
-        std::size_t count = 0;
-        int hasBack = 0;
-        in >> count >> hasBack;
-        const double back = detail::readExact(in, "a profile");
-        if (!in || count < 4) throw Error("the state file is damaged (profile " + std::to_string(k + 1) + ")");
-        std::vector<Eigen::Vector2d> pts(count);
-        for (auto& q : pts) {
-            const double y = detail::readExact(in, "a profile");
-            q = {y, detail::readExact(in, "a profile")};
-        }
-        Profile p(ProfileKind::Wheel, std::move(pts), like[k].name());
-        if (hasBack) p.setFlangeBack(back);
-        out.push_back(std::move(p));
-    }
-    return out;
-}
 
 // Everything a run needs, built from the project.
 struct Evolution {
@@ -141,7 +93,7 @@ struct Evolution {
             if (c.identifierFile)
                 for (auto& [name, value] : readIdentifiers(*c.identifierFile)) own.insert_or_assign(name, value);
             vehicles.push_back(c.identifierFile ? readVehicle(p.vehicleFile, own) : vehicle);
-            const double half = 0.5 * vehicles.back().bogieCentres + 0.5 * bogieWheelbase(vehicles.back());
+            const double half = halfWheelsetSpread(vehicles.back());
             halfLength.push_back(half);
             if (c.wearStart < half + 5.0)
                 throw Error("configuration '" + c.name + "': the wear section must start at least " +
@@ -155,11 +107,6 @@ struct Evolution {
             if (w.wheelset > wheelsets)
                 throw Error("<rcf wheelset=\"" + std::to_string(w.wheelset) + "\">: the vehicle has " +
                                 std::to_string(wheelsets) + " wheelsets", p.file, 0, "wheelset");
-    }
-
-    static double bogieWheelbase(const VehicleDescription& v) {
-        if (const auto* b = std::get_if<TwoAxleBogieData>(&v.bogie)) return b->wheelbase;
-        return std::get<ThreePieceBogieData>(v.bogie).wheelbase;
     }
 
     // The wheelset whose contact table wheelset k uses: with symmetrical wear of the wheelsets
@@ -231,8 +178,8 @@ struct Evolution {
         WearTask::Rcf rcf;
         for (const RcfWheels& w : project.rcf) rcf.wheels.emplace_back(w.wheelset - 1, w.sides);
         rcf.interval = 2.0 * M_PI * vehicle.wheelset.radius / (c.speeds[j].speed * project.recordsPerRevolution);
-        return std::make_unique<WearTask>(name, vehicles[i], tracks[i], project.contact, contacts[i], *model,
-                                          c.speeds[j].speed, halfLength[i] + 5.0, kSampleInterval, project.wear.interval,
+        return std::make_unique<WearTask>(name, vehicles[i], tracks[i], project.contact, contacts[i], model.get(),
+                                          nullptr, c.speeds[j].speed, halfLength[i] + 5.0, kSampleInterval, project.wear.interval,
                                           WearSection{c.wearStart, c.length}, rcf);
     }
 
@@ -437,7 +384,7 @@ struct Evolution {
         std::ostringstream out;
         out << "railwear-wheel-wear-state 2\n" << settings() << "\n";
         out << iteration << " " << step << " " << global << " " << csvBytes << " " << logBytes << "\n";
-        writeProfiles(out, current);
+        detail::writeProfilesExact(out, current);
         out << "tasks " << boundary.size() << "\n";
         for (const std::string& b : boundary) out << b;
         writeFileAtomically((fs::path(options.out) / kStateFile).string(), out.str());
@@ -466,7 +413,7 @@ struct Evolution {
         std::stringstream rest;
         rest << f.rdbuf();
         std::istringstream in(rest.str());
-        current = readProfiles(in, reference);
+        current = detail::readProfilesExact(in, reference);
         std::string word, line;
         std::size_t count = 0;
         in >> word >> count;

@@ -14,6 +14,7 @@ add_executable(railwear
   SimulateCommand.cpp
   WheelWearCommand.cpp
   ReportCommand.cpp
+  RailWearCommand.cpp
   TrackOptions.cpp
 )
 target_link_libraries(railwear PRIVATE railwear_cli RailWear::evolution tinyxml2::tinyxml2)

@@ -13,5 +13,6 @@ int runParams(const std::vector<std::string>& args);
 int runSimulate(const std::vector<std::string>& args);
 int runWheelWear(const std::vector<std::string>& args);
 int runReport(const std::vector<std::string>& args);
+int runRailWear(const std::vector<std::string>& args);
 
 }  // namespace railwear::cli

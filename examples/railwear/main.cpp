@@ -23,6 +23,7 @@ void usage() {
         "  simulate   a vehicle running along a track: time histories (CSV) and real-time factor\n"
         "  wheel-wear the wheel profile wear evolution of a project\n"
         "  report     the HTML report of a wheel-wear results directory\n"
+        "  rail-wear  the rail profile wear evolution of a project (--dry-run: its experiments)\n"
         "run 'railwear <command> --help' for the options of a command\n",
         stderr);
 }
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
         {"simulate", railwear::cli::runSimulate},
         {"wheel-wear", railwear::cli::runWheelWear},
         {"report", railwear::cli::runReport},
+        {"rail-wear", railwear::cli::runRailWear},
     };
     if (argc < 2 || commands.find(argv[1]) == commands.end()) {
         usage();

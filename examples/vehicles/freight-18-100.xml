@@ -15,8 +15,9 @@
   <identifier name="Jc" value="1.3e5 1.42e6 1.43e6 kg*m^2" meaning="car body inertia (loaded; ASSUMED)"/>
   <identifier name="hc" value="2.0 m" meaning="car body centre of mass above the rails (loaded; ASSUMED)"/>
   <identifier name="phi" value="0.1" meaning="relative friction of the wedges: 0.08-0.12 loaded, 0.10-0.16 empty"/>
+  <identifier name="wheel" value="GOST10791" meaning="wheel profile: a standard name or a profile file"/>
   <track gauge="1520 mm" gauge-depth="13 mm" inclination="1:20" rail="R65" friction="0.3"/>
-  <wheelset mass="1.3 t" inertia="700 90 700 kg*m^2" radius="0.475 m" back-to-back="1440 mm" profile="GOST10791"/>
+  <wheelset mass="1.3 t" inertia="700 90 700 kg*m^2" radius="0.475 m" back-to-back="1440 mm" profile="$wheel"/>
   <car-body mass="$mc" inertia="$Jc" height="$hc"/>
   <three-piece-bogie centre-distance="8.65 m" wheelbase="1.85 m">
     <side-frame mass="400 kg" inertia="20 130 140 kg*m^2" height="0.48 m"/>

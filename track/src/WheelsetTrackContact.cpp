@@ -79,6 +79,12 @@ void WheelsetTrackContact::setWheelProfiles(const Profile& left, const Profile& 
     table_.rebuild(geometry_);
 }
 
+void WheelsetTrackContact::setRailProfiles(const Profile& left, const Profile& right) {
+    geometry_.setRailProfile(Side::Left, left);
+    geometry_.setRailProfile(Side::Right, right);
+    table_.rebuild(geometry_);
+}
+
 void WheelsetTrackContact::setRailProfile(Side side, const Profile& profile) {
     geometry_.setRailProfile(side, profile);
     table_.rebuild(geometry_);

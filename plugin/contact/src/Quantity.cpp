@@ -20,7 +20,7 @@ const std::map<std::string, Unit>& units() {
     static const std::map<std::string, Unit> table{
         {"-", {D::Dimensionless, 1.0}},
         {"m", {D::Length, 1.0}}, {"mm", {D::Length, 1e-3}}, {"cm", {D::Length, 1e-2}}, {"km", {D::Length, 1e3}},
-        {"kg", {D::Mass, 1.0}}, {"t", {D::Mass, 1e3}},
+        {"kg", {D::Mass, 1.0}}, {"t", {D::Mass, 1e3}}, {"Mt", {D::Mass, 1e9}},
         {"kg*m^2", {D::Inertia, 1.0}}, {"t*m^2", {D::Inertia, 1e3}},
         {"N", {D::Force, 1.0}}, {"kN", {D::Force, 1e3}}, {"MN", {D::Force, 1e6}},
         {"N/m", {D::Stiffness, 1.0}}, {"kN/m", {D::Stiffness, 1e3}}, {"MN/m", {D::Stiffness, 1e6}},

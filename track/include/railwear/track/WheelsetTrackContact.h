@@ -101,6 +101,8 @@ public:
     /// Both wheels at once, one table rebuild.
     void setWheelProfiles(const Profile& left, const Profile& right);
     void setRailProfile(Side side, const Profile& profile);
+    /// Both rails at once, one table rebuild (mountings stay those of the track's rails).
+    void setRailProfiles(const Profile& left, const Profile& right);
 
     /// Whether a wheel of the located wheelset is climbing its rail: its pose within `margin`
     /// [m] of the end of the contact table. Describes it (side, lateral position) if so — an

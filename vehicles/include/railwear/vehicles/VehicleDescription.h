@@ -98,4 +98,9 @@ struct VehicleDescription {
     double speed = 0.0;         ///< identifier v0, if the file sets it [m/s]
 };
 
+/// Car body, two bogies and four wheelsets [kg].
+double vehicleMass(const VehicleDescription& v);
+/// From the car body centre to the outermost wheelset: (bogie centres + wheelbase)/2 [m].
+double halfWheelsetSpread(const VehicleDescription& v);
+
 }  // namespace railwear

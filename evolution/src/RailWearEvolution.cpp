@@ -1,0 +1,266 @@
+#include "railwear/evolution/RailWearEvolution.h"
+
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ConfigurationTrack.h"
+#include "ExactNumbers.h"
+#include "ResultsFiles.h"
+#include "WearTask.h"
+#include "railwear/contact/AtomicFile.h"
+#include "railwear/contact/Error.h"
+#include "railwear/contact/ProfileIO.h"
+#include "railwear/contact/StandardProfiles.h"
+#include "railwear/vehicles/VehicleFile.h"
+#include "railwear/wear/ControlParameters.h"
+#include "railwear/wear/ProfileWear.h"
+
+namespace railwear {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::WearTask;
+
+constexpr double kSampleInterval = 1e-3;  // wear sampling [s]
+constexpr const char* kStateFile = "state.rwstate";
+constexpr const char* kParametersFile = "rail-control-parameters.csv";
+constexpr const char* kParametersHeader = "iteration,tonnage_Mt,rail,W1_mm,W2_mm,W3_mm,W4_mm\n";
+
+std::string iterationName(int iteration) {
+    char b[32];
+    std::snprintf(b, sizeof b, "iteration-%06d", iteration);
+    return b;
+}
+
+// One numerical experiment, set up: its vehicle, speed and track (friction), weight α_i·β_ij.
+struct Experiment {
+    std::string name;
+    VehicleDescription vehicle;
+    double speed = 0.0, weight = 0.0, mass = 0.0;
+    std::shared_ptr<Track> track;
+    Profile wheel;
+};
+
+struct Evolution {
+    const RailWearProject& project;
+    EvolutionOptions options;
+    std::unique_ptr<WearModel> model;
+    std::vector<Experiment> experiments;
+    std::vector<Profile> reference, current;  // left, right rail
+    std::string log;
+    std::uintmax_t csvBytes = 0, logBytes = 0;
+    double scale = 0.0;                       // c_scale (16.18)
+    std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+
+    Evolution(const RailWearProject& p, const EvolutionOptions& o) : project(p), options(o) {
+        model = makeWearModel(p.wear.model, p.wear.parameters, p.file);
+        const double length = p.wear.sectionEnd + 50.0;  // room for the vehicle beyond S_e
+        const auto base = detail::makeTrack(p.track, length, p.file);
+        reference = {base->rails.left, base->rails.right};
+        current = reference;
+        double meanMass = 0.0;
+        for (std::size_t i = 0; i < p.families.size(); ++i)
+            for (const RailWearExperiment& e : railWearExperiments(p, i)) {
+                const VehicleFamily& f = p.families[i];
+                const ExperimentSettings s = experimentSettings(p, e.values);
+                if (!s.speed) throw Error("family '" + f.name + "': every experiment needs a speed (an alternative setting 'speed')", p.file);
+                VehicleDescription v = readVehicle(f.vehicleFile, s.vehicle);
+                auto track = std::make_shared<Track>(*base);
+                track->rails.friction = s.friction;
+                Profile wheel = loadProfileNamedIn(v.file, v.wheelset.profile, ProfileKind::Wheel);
+                char name[200];
+                std::snprintf(name, sizeof name, "%s experiment %zu", f.name.c_str(), experiments.size() + 1);
+                if (p.wear.sectionBegin < halfWheelsetSpread(v) + 5.0)
+                    throw Error("the wear section must start at least half the vehicle and 5 m in", p.file, 0, "section-start");
+                const double mass = vehicleMass(v);
+                Experiment x{name, std::move(v), *s.speed, f.weight * e.weight, mass, std::move(track), std::move(wheel)};
+                meanMass += x.weight * x.mass;
+                experiments.push_back(std::move(x));
+            }
+        scale = p.wear.tonnage / meanMass;
+    }
+
+    // All experiments on the current rails; returns the weighted, scaled rail histograms.
+    std::array<WearHistogram, 2> runIteration() {
+        std::vector<std::vector<WearHistogram>> booked(experiments.size());
+        tbb::parallel_for(std::size_t(0), experiments.size(), [&](std::size_t n) {
+            const Experiment& x = experiments[n];
+            const WheelsetDimensions dims{x.vehicle.wheelset.backToBack, 0.070, x.vehicle.wheelset.radius};
+            // One contact for the four wheelsets (same profiles), mounted on the new rails.
+            auto contact = std::make_shared<WheelsetTrackContact>(x.track, x.wheel, x.wheel, dims, project.contact);
+            if (current[0].points() != reference[0].points() || current[1].points() != reference[1].points())
+                contact->setRailProfiles(current[0], current[1]);
+            const double half = halfWheelsetSpread(x.vehicle);
+            WearTask task(x.name, x.vehicle, x.track, project.contact, {contact, contact, contact, contact}, nullptr,
+                          model.get(), x.speed, half + 5.0, kSampleInterval, project.wear.interval,
+                          WearSection{project.wear.sectionBegin, project.wear.sectionEnd}, {});
+            task.advanceTo(project.wear.sectionEnd + half + 0.5);  // the last wheelset past S_e
+            std::vector<WearHistogram> h{WearHistogram(current[0].length(), project.wear.interval),
+                                         WearHistogram(current[1].length(), project.wear.interval)};
+            for (std::size_t k = 0; k < task.vehicle().wheelsets().size(); ++k)
+                for (int m = 0; m < 2; ++m) h[m].add(task.recorder(k).rail(static_cast<Side>(m)), 1.0);
+            booked[n] = std::move(h);
+        });
+        std::array<WearHistogram, 2> sum{WearHistogram(current[0].length(), project.wear.interval),
+                                         WearHistogram(current[1].length(), project.wear.interval)};
+        for (std::size_t n = 0; n < experiments.size(); ++n)  // fixed order: the same for any thread count
+            for (int m = 0; m < 2; ++m) sum[m].add(booked[n][m], experiments[n].weight * scale);
+        return sum;
+    }
+
+    // Eq. 16.21 for both rails; returns the largest depth.
+    double update(const std::array<WearHistogram, 2>& h, int iteration) {
+        ProfileWearOptions o;
+        o.degeneration = project.wear.interruptOnDegeneration ? DegenerationPolicy::Stop : DegenerationPolicy::RollBack;
+        double deepest = 0.0;
+        for (int m = 0; m < 2; ++m) {
+            const WornProfile worn = wearRailProfile(current[m], WearDistribution(h[m]),
+                                                     project.wear.sectionEnd - project.wear.sectionBegin, o);
+            deepest = std::max(deepest, worn.maxDepth);
+            if (!worn.rolledBack.empty())
+                log += "iteration " + std::to_string(iteration) + ": " + toString(static_cast<Side>(m)) +
+                       " rail: degenerated section rolled back\n";
+            current[m] = worn.profile;
+            current[m].setName(reference[m].name());
+        }
+        return deepest;
+    }
+
+    void record(int iteration) {
+        const fs::path out(options.out);
+        const fs::path dir = out / "profiles" / iterationName(iteration);
+        fs::create_directories(dir);
+        std::string rows;
+        char b[160];
+        for (int m = 0; m < 2; ++m) {
+            const char* side = toString(static_cast<Side>(m));
+            writeProfile((dir / (std::string(side) + ".prf")).string(), current[m]);
+            const RailControlParameters w = railControlParameters(current[m], reference[m]);
+            std::snprintf(b, sizeof b, "%d,%.3f,%s,%.4f,%.4f,%.4f,%.4f\n", iteration,
+                          iteration * project.wear.tonnage * 1e-9, side, 1e3 * w.W1, 1e3 * w.W2, 1e3 * w.W3, 1e3 * w.W4);
+            rows += b;
+        }
+        detail::append(out / kParametersFile, rows);
+        csvBytes += rows.size();
+        detail::append(out / "run.log", log);
+        logBytes += log.size();
+        log.clear();
+    }
+
+    // What a saved state depends on: not the number of iterations (a run may be continued for
+    // more), but the tonnage, the section and the experiments.
+    std::string settings() const {
+        char b[160];
+        std::snprintf(b, sizeof b, "settings %a %a %a %zu", project.wear.tonnage, project.wear.sectionBegin,
+                      project.wear.sectionEnd, experiments.size());
+        return b;
+    }
+
+    void saveState(int iteration) const {
+        std::ostringstream out;
+        out << "railwear-rail-wear-state 1\n" << settings() << "\n" << iteration << " " << csvBytes << " " << logBytes << "\n";
+        detail::writeProfilesExact(out, current);
+        writeFileAtomically((fs::path(options.out) / kStateFile).string(), out.str());
+    }
+
+    int loadState() {
+        const fs::path out(options.out);
+        const std::string path = (out / kStateFile).string();
+        std::ifstream f(path);
+        if (!f) throw Error("nothing to continue: no " + std::string(kStateFile) + " in the results directory", path);
+        std::string magic, saved;
+        int version = 0, iteration = 0;
+        f >> magic >> version;
+        if (magic != "railwear-rail-wear-state" || version != 1) throw Error("not a RailWear rail-wear state file", path);
+        f.get();
+        std::getline(f, saved);
+        if (saved != settings())
+            throw Error("the state was saved by a run with other settings (the quick setting and --full differ): "
+                        "continue with the settings it was started with", path);
+        f >> iteration >> csvBytes >> logBytes;
+        if (!f || iteration < 0 || iteration > project.wear.iterations) throw Error("the state file is damaged (position)", path);
+        current = detail::readProfilesExact(f, reference);
+        detail::cutBack(out / kParametersFile, csvBytes);
+        detail::cutBack(out / "run.log", logBytes);
+        return iteration;
+    }
+
+    void startFiles() {
+        const fs::path out(options.out);
+        fs::remove(out / kStateFile);
+        writeFileAtomically((out / kParametersFile).string(), kParametersHeader);
+        writeFileAtomically((out / "run.log").string(), "");
+        csvBytes = std::char_traits<char>::length(kParametersHeader);
+    }
+
+    void progress(int done) const {
+        if (options.quiet) return;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        const int total = project.wear.iterations, width = 30, filled = width * done / total;
+        const double eta = done > 0 ? elapsed / done * (total - done) : 0.0;
+        std::fprintf(stderr, "\r[%s%s] iteration %d/%d %.1f Mt ETA %d:%02d W1 %.3f/%.3f mm ",
+                     std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), done, total,
+                     done * project.wear.tonnage * 1e-9, static_cast<int>(eta) / 60, static_cast<int>(eta) % 60,
+                     1e3 * railControlParameters(current[0], reference[0]).W1,
+                     1e3 * railControlParameters(current[1], reference[1]).W1);
+        std::fflush(stderr);
+    }
+};
+
+}  // namespace
+
+RailWearResult runRailWear(const RailWearProject& project, const EvolutionOptions& options) {
+    const int threads = options.threads > 0 ? options.threads
+                      : project.threads > 0 ? project.threads
+                                            : tbb::info::default_concurrency();
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    fs::create_directories(options.out);
+    Evolution e(project, options);
+    int first = 0;
+    if (options.resume) {
+        first = e.loadState();
+        e.log += "continued at iteration " + std::to_string(first) + "\n";
+    } else {
+        e.startFiles();
+        char b[160];
+        std::snprintf(b, sizeof b, "%zu numerical experiments per iteration; c_scale = %.6g (M_it %.4g t over the mean vehicle)\n",
+                      e.experiments.size(), e.scale, project.wear.tonnage * 1e-3);
+        e.log += b;
+        e.record(0);
+        e.saveState(0);
+    }
+    RailWearResult result;
+    result.stopReason = "done";
+    result.iterations = first;
+    for (int it = first; it < project.wear.iterations; ++it) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto h = e.runIteration();
+        const auto t1 = std::chrono::steady_clock::now();
+        const double depth = e.update(h, it + 1);
+        char b[160];
+        std::snprintf(b, sizeof b, "iteration %d: largest depth %.4f mm; runs %.2f s\n", it + 1, 1e3 * depth,
+                      std::chrono::duration<double>(t1 - t0).count());
+        e.log += b;
+        if ((it + 1) % project.saveEvery == 0 || it + 1 == project.wear.iterations) {
+            e.record(it + 1);
+            e.saveState(it + 1);
+        }
+        e.progress(it + 1);
+        result.iterations = it + 1;
+    }
+    if (!options.quiet) std::fprintf(stderr, "\n");
+    result.tonnage = result.iterations * project.wear.tonnage;
+    result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - e.started).count();
+    e.log += "stopped: " + result.stopReason + "\n";
+    detail::append(fs::path(options.out) / "run.log", e.log);
+    return result;
+}
+
+}  // namespace railwear
