@@ -1,7 +1,6 @@
 #include "railwear/evolution/RailWearEvolution.h"
 
 #include <oneapi/tbb/global_control.h>
-#include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_for.h>
 
 #include <chrono>
@@ -13,6 +12,7 @@
 #include "ConfigurationTrack.h"
 #include "ExactNumbers.h"
 #include "ResultsFiles.h"
+#include "RunSupport.h"
 #include "WearTask.h"
 #include "railwear/contact/AtomicFile.h"
 #include "railwear/contact/Error.h"
@@ -203,12 +203,9 @@ struct Evolution {
     void progress(int done) const {
         if (options.quiet) return;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        const int total = project.wear.iterations, width = 30, filled = width * done / total;
-        const double eta = done > 0 ? elapsed / done * (total - done) : 0.0;
-        std::fprintf(stderr, "\r[%s%s] iteration %d/%d %.1f Mt ETA %d:%02d W1 %.3f/%.3f mm ",
-                     std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), done, total,
-                     done * project.wear.tonnage * 1e-9, static_cast<int>(eta) / 60, static_cast<int>(eta) % 60,
-                     1e3 * railControlParameters(current[0], reference[0]).W1,
+        std::fprintf(stderr, "\r%s iteration %d/%d %.1f Mt W1 %.3f/%.3f mm ",
+                     detail::progressBar(done, project.wear.iterations, elapsed).c_str(), done, project.wear.iterations,
+                     done * project.wear.tonnage * 1e-9, 1e3 * railControlParameters(current[0], reference[0]).W1,
                      1e3 * railControlParameters(current[1], reference[1]).W1);
         std::fflush(stderr);
     }
@@ -217,10 +214,7 @@ struct Evolution {
 }  // namespace
 
 RailWearResult runRailWear(const RailWearProject& project, const EvolutionOptions& options) {
-    const int threads = options.threads > 0 ? options.threads
-                      : project.threads > 0 ? project.threads
-                                            : tbb::info::default_concurrency();
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, detail::threadCount(options, project.threads));
     fs::create_directories(options.out);
     Evolution e(project, options);
     int first = 0;

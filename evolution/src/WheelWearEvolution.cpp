@@ -1,7 +1,6 @@
 #include "railwear/evolution/WheelWearEvolution.h"
 
 #include <oneapi/tbb/global_control.h>
-#include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 #include <oneapi/tbb/task_group.h>
@@ -20,6 +19,7 @@
 #include "ConfigurationTrack.h"
 #include "ExactNumbers.h"
 #include "ResultsFiles.h"
+#include "RunSupport.h"
 #include "ResultsLayout.h"
 #include "WearTask.h"
 #include "railwear/contact/AtomicFile.h"
@@ -437,12 +437,9 @@ struct Evolution {
     void progress(int global, int total, int iteration, const WheelControlParameters& p) const {
         if (options.quiet) return;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        const double eta = global > 0 ? elapsed / global * (total - global) : 0.0;
-        const int width = 30, filled = total > 0 ? width * global / total : width;
-        std::fprintf(stderr, "\r[%s%s] step %d/%d it %d/%d %.0f km ETA %d:%02d Sd %.2f Sh %.2f qR %.2f ",
-                     std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), global, total,
-                     iteration + 1, project.wear.iterations, global * project.wear.mileage * 1e-3,
-                     static_cast<int>(eta) / 60, static_cast<int>(eta) % 60, 1e3 * p.Sd, 1e3 * p.Sh, 1e3 * p.qR);
+        std::fprintf(stderr, "\r%s step %d/%d it %d/%d %.0f km Sd %.2f Sh %.2f qR %.2f ",
+                     detail::progressBar(global, total, elapsed).c_str(), global, total, iteration + 1,
+                     project.wear.iterations, global * project.wear.mileage * 1e-3, 1e3 * p.Sd, 1e3 * p.Sh, 1e3 * p.qR);
         std::fflush(stderr);
     }
 };
@@ -450,10 +447,7 @@ struct Evolution {
 }  // namespace
 
 EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOptions& options) {
-    const int threads = options.threads > 0 ? options.threads
-                      : project.threads > 0 ? project.threads
-                                            : tbb::info::default_concurrency();
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, detail::threadCount(options, project.threads));
     fs::create_directories(options.out);
     Evolution e(project, options);
     const int total = project.wear.iterations * project.wear.steps;

@@ -68,5 +68,8 @@
         interrupt-on-degeneration="true" model="archard">
     <parameter name="k-V" value="1.6e-13"/>
   </wear>
+  <!-- The quick setting (the default of railwear rail-wear): one iteration of 10 Mt over the
+       first 20 m of the wear section. -->
+  <quick iterations="1" tonnage="10 Mt" section-end="70 m"/>
   <results save-every="1"/>
 </railwear-rail-wear>

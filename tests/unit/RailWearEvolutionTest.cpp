@@ -9,8 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include <unistd.h>
-
+#include "Scratch.h"
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
 #include "railwear/evolution/RailWearEvolution.h"
@@ -20,21 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path& scratch() {
-    static const fs::path dir = [] {
-        const fs::path d = fs::temp_directory_path() / ("railwear-test-rail-wear-" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
-    return dir;
-}
-
-std::string read(const fs::path& path) {
-    std::ifstream f(path);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+const fs::path& scratch() { return test::scratch("rail-wear"); }
+std::string read(const fs::path& path) { return test::readFile(path); }
 
 // The railcar at 40 and 60 km/h over a 20 m wear section; in a 350 m curve to the right (the
 // left rail high) if asked.

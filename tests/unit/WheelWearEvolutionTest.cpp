@@ -10,8 +10,7 @@
 #include <map>
 #include <sstream>
 
-#include <unistd.h>
-
+#include "Scratch.h"
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
 #include "railwear/evolution/WheelWearEvolution.h"
@@ -24,21 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path& scratch() {
-    static const fs::path dir = [] {
-        const fs::path d = fs::temp_directory_path() / ("railwear-test-evolution-" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
-    return dir;
-}
-
-std::string read(const fs::path& path) {
-    std::ifstream f(path);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+const fs::path& scratch() { return test::scratch("evolution"); }
+std::string read(const fs::path& path) { return test::readFile(path); }
 
 constexpr const char* kCurve =
     R"(<curve L1="2 m" P11="10 m" S1="30 m" R1="-350 m" H1="0.1 m" R12="10 m" dY1="10 mm" smoothing="2 m"/>)";
