@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- The reference manual's sample rail-wear project (16.2.2): R65 rails (GOST R 51685-2013) at
-     1:20 on a tangent 1520 mm track with bad irregularities and inertial rails, under two
+     1:20 on a tangent 1520 mm track with bad irregularities, under two
      families: the 12-132 gondola on 18-100 bogies (weight 0.9; loaded/empty, 40/60/80 km/h,
      two friction states, new and worn wheels) and the AC4-type railcar (weight 0.1; speeds,
      friction). Archard 1.6e-13 m^3/J, wear section 50-850 m, 100 iterations of 1 Mt.
@@ -9,7 +9,11 @@
        ../vehicles/freight-18-100-empty.xml (ASSUMED there);
      - worn wheel: RailWear's own 18-100 evolution after 18,000 km
        (../vehicles/profiles/gost10791-worn-18000km.prf) for the manual's 100,000 km profile;
-     - bad irregularities: the ERRI B176 high spectrum for the manual's uic_bad_1000m.tig.
+     - bad irregularities: the ERRI B176 high spectrum for the manual's uic_bad_1000m.tig;
+     - rigid rails instead of the manual's inertial rails, and a contact damping ratio of
+       0.001 s instead of its 0.01 s: our explicit integrator needs 6x and over 7x the time
+       with them (quick iteration: 58 s as here, 355 s with inertial rails, over 400 s with
+       0.01 s damping); model="inertial" and damping-ratio="0.01 s" work when time allows.
      `railwear rail-wear rail-wear-tangent.xml --dry-run` lists the 30 numerical experiments. -->
 <railwear-rail-wear name="R65 tangent rail wear (manual 16.2.2)">
   <family name="18-100" vehicle="../vehicles/freight-18-100.xml" weight="0.9">
@@ -60,10 +64,10 @@
       </alternative>
     </group>
   </family>
-  <track rail-left="R65" rail-right="R65" gauge="1520 mm" gauge-depth="13 mm" inclination="1:20" friction="0.3" model="inertial"/>
+  <track rail-left="R65" rail-right="R65" gauge="1520 mm" gauge-depth="13 mm" inclination="1:20" friction="0.3"/>
   <irregularities spectrum="bad" seed="1"/>
   <contact youngs-modulus="2.1e11 Pa" poisson-ratio="0.27" strip-width="10 mm" min-strips="20" elements="20"
-           interpenetration-factor="0.55" damping-ratio="0.01 s"/>
+           interpenetration-factor="0.55" damping-ratio="0.001 s"/>
   <wear iterations="100" tonnage="1 Mt" interval="1 mm" section-start="50 m" section-end="850 m"
         interrupt-on-degeneration="true" model="archard">
     <parameter name="k-V" value="1.6e-13"/>
