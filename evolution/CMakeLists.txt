@@ -1,4 +1,4 @@
-# railwear_evolution: wheel (and later rail) profile wear evolution projects run as a TBB task
+# railwear_evolution: wheel and rail profile wear evolution projects run as a TBB task
 # graph over vehicle simulations. The top of the library stack: contact → track → wear → plugin
 # → vehicles → evolution.
 railwear_add_library(railwear_evolution evolution
@@ -7,8 +7,10 @@ railwear_add_library(railwear_evolution evolution
   src/ProjectXml.cpp
   src/RailWearEvolution.cpp
   src/RailWearProject.cpp
+  src/RailWearReport.cpp
   src/ResultsFiles.cpp
   src/RcfRecorder.cpp
+  src/ReportPage.cpp
   src/SvgPlot.cpp
   src/WearTask.cpp
   src/WheelWearEvolution.cpp

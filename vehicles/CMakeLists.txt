@@ -5,6 +5,7 @@ railwear_add_library(railwear_vehicles vehicles
   src/FrictionDamper.cpp
   src/SpeedControl.cpp
   src/SuspensionElement.cpp
+  src/TimeHistory.cpp
   src/Vehicle.cpp
   src/VehicleDescription.cpp
   src/VehicleFile.cpp

@@ -8,6 +8,7 @@ railwear_add_library(railwear_wear wear
   src/ProfileWear.cpp
   src/SpechtWear.cpp
   src/UsfdWear.cpp
+  src/WearDepth.cpp
   src/WearDistribution.cpp
   src/WearHistogram.cpp
   src/WearModel.cpp

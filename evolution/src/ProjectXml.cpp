@@ -87,4 +87,10 @@ WearParameters readWearParameters(const XmlElement& e) {
     return out;
 }
 
+std::array<bool, 2> readSides(const XmlElement& e, const char* attribute) {
+    const std::string side = e.text(attribute, "both");
+    if (side != "left" && side != "right" && side != "both") e.fail("expected left, right or both", attribute);
+    return {side != "right", side != "left"};
+}
+
 }  // namespace railwear::detail

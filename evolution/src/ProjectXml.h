@@ -3,6 +3,7 @@
 // track description (<track>, <curve>, <irregularities>), the contact model and the wear model's
 // parameters (internal header).
 
+#include <array>
 #include <string>
 
 #include "railwear/contact/WheelRailContact.h"
@@ -20,6 +21,9 @@ TrackDescription readTrackDescription(const io::XmlElement& e, const std::string
 
 /// <contact>; its defaults are the reference manual's sample values (16.1.2.2).
 ContactModel readContact(const io::XmlElement& e);
+
+/// A `side` attribute: left, right or both (the fallback) as {left, right}.
+std::array<bool, 2> readSides(const io::XmlElement& e, const char* attribute);
 
 /// The <parameter name=".." value=".."/> children of a wear element.
 WearParameters readWearParameters(const io::XmlElement& e);

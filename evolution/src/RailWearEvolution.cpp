@@ -12,6 +12,7 @@
 #include "ConfigurationTrack.h"
 #include "ExactNumbers.h"
 #include "ResultsFiles.h"
+#include "ResultsLayout.h"
 #include "RunSupport.h"
 #include "WearTask.h"
 #include "railwear/contact/AtomicFile.h"
@@ -28,20 +29,30 @@ namespace {
 namespace fs = std::filesystem;
 using detail::WearTask;
 
+using detail::iterationName;
+using detail::kRailParametersFile;
+using detail::kRailParametersHeader;
+
 constexpr double kSampleInterval = 1e-3;  // wear sampling [s]
 constexpr const char* kStateFile = "state.rwstate";
-constexpr const char* kParametersFile = "rail-control-parameters.csv";
-constexpr const char* kParametersHeader = "iteration,tonnage_Mt,rail,W1_mm,W2_mm,W3_mm,W4_mm\n";
 
-std::string iterationName(int iteration) {
+// "experiment-NNN" (1-based), the experiment's files.
+std::string experimentSlug(std::size_t n) {
     char b[32];
-    std::snprintf(b, sizeof b, "iteration-%06d", iteration);
+    std::snprintf(b, sizeof b, "experiment-%03zu", n + 1);
     return b;
+}
+
+// A CSV field in double quotes (quotes doubled).
+std::string quoted(const std::string& text) {
+    std::string out = "\"";
+    for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
 }
 
 // One numerical experiment, set up: its vehicle, speed and track (friction), weight α_i·β_ij.
 struct Experiment {
-    std::string name;
+    std::string name, family, alternatives;
     VehicleDescription vehicle;
     double speed = 0.0, weight = 0.0, mass = 0.0;
     std::shared_ptr<Track> track;
@@ -54,6 +65,7 @@ struct Evolution {
     std::unique_ptr<WearModel> model;
     std::vector<Experiment> experiments;
     std::vector<Profile> reference, current;  // left, right rail
+    std::vector<Profile> lastSaved;           // as last saved (the wear depth's previous step)
     std::string log;
     std::uintmax_t csvBytes = 0, logBytes = 0;
     double scale = 0.0;                       // c_scale (16.18)
@@ -64,7 +76,7 @@ struct Evolution {
         const double length = p.wear.sectionEnd + 50.0;  // room for the vehicle beyond S_e
         const auto base = detail::makeTrack(p.track, length, p.file);
         reference = {base->rails.left, base->rails.right};
-        current = reference;
+        current = lastSaved = reference;
         double meanMass = 0.0;
         for (std::size_t i = 0; i < p.families.size(); ++i)
             for (const RailWearExperiment& e : railWearExperiments(p, i)) {
@@ -80,15 +92,29 @@ struct Evolution {
                 if (p.wear.sectionBegin < halfWheelsetSpread(v) + 5.0)
                     throw Error("the wear section must start at least half the vehicle and 5 m in", p.file, 0, "section-start");
                 const double mass = vehicleMass(v);
-                Experiment x{name, std::move(v), *s.speed, f.weight * e.weight, mass, std::move(track), std::move(wheel)};
+                std::string alternatives;
+                for (const std::string& l : e.labels) alternatives += (alternatives.empty() ? "" : " | ") + l;
+                Experiment x{name, f.name, alternatives, std::move(v), *s.speed, f.weight * e.weight, mass, std::move(track), std::move(wheel)};
                 meanMass += x.weight * x.mass;
                 experiments.push_back(std::move(x));
             }
         scale = p.wear.tonnage / meanMass;
     }
 
-    // All experiments on the current rails; returns the weighted, scaled rail histograms.
-    std::array<WearHistogram, 2> runIteration() {
+    // Whether iteration `it` (1-based) saves its results, and its time histories.
+    bool saves(int it) const { return it % project.outputs.saveEvery == 0 || it == project.wear.iterations; }
+    bool savesVariables(int it) const {
+        const int every = project.outputs.variablesEvery;
+        return every > 0 && (it % every == 0 || it == project.wear.iterations);
+    }
+
+    // All experiments of iteration `it` on the current rails; returns the weighted, scaled rail
+    // histograms. Each experiment writes its own RCF data sets and time histories.
+    std::array<WearHistogram, 2> runIteration(int it) {
+        const RailWearOutputs& o = project.outputs;
+        WearTask::Records records;
+        if (saves(it)) records.rails = o.rcfRails, records.railSections = o.rcfSections;
+        if (savesVariables(it)) records.historyInterval = o.variablesInterval;
         std::vector<std::vector<WearHistogram>> booked(experiments.size());
         tbb::parallel_for(std::size_t(0), experiments.size(), [&](std::size_t n) {
             const Experiment& x = experiments[n];
@@ -100,19 +126,43 @@ struct Evolution {
             const double half = halfWheelsetSpread(x.vehicle);
             WearTask task(x.name, x.vehicle, x.track, project.contact, {contact, contact, contact, contact}, nullptr,
                           model.get(), x.speed, half + 5.0, kSampleInterval, project.wear.interval,
-                          WearSection{project.wear.sectionBegin, project.wear.sectionEnd}, {});
+                          WearSection{project.wear.sectionBegin, project.wear.sectionEnd}, records);
             task.advanceTo(project.wear.sectionEnd + half + 0.5);  // the last wheelset past S_e
             std::vector<WearHistogram> h{WearHistogram(current[0].length(), project.wear.interval),
                                          WearHistogram(current[1].length(), project.wear.interval)};
             for (std::size_t k = 0; k < task.vehicle().wheelsets().size(); ++k)
                 for (int m = 0; m < 2; ++m) h[m].add(task.recorder(k).rail(static_cast<Side>(m)), 1.0);
             booked[n] = std::move(h);
+            writeRecords(it, n, task);
         });
         std::array<WearHistogram, 2> sum{WearHistogram(current[0].length(), project.wear.interval),
                                          WearHistogram(current[1].length(), project.wear.interval)};
         for (std::size_t n = 0; n < experiments.size(); ++n)  // fixed order: the same for any thread count
             for (int m = 0; m < 2; ++m) sum[m].add(booked[n][m], experiments[n].weight * scale);
         return sum;
+    }
+
+    // rcf/iteration-NNNNNN/experiment-NNN-side.csv (wheelset after wheelset) and
+    // variables/iteration-NNNNNN/experiment-NNN.csv of experiment n, where it recorded them.
+    void writeRecords(int it, std::size_t n, const WearTask& task) const {
+        const fs::path out(options.out);
+        std::array<std::string, 2> rcf;
+        for (const auto& [k, recorder] : task.rcf()) {
+            const auto rows = recorder->take();
+            for (int m = 0; m < 2; ++m) rcf[m] += rows[m];
+        }
+        for (int m = 0; m < 2; ++m) {
+            if (!project.outputs.rcfRails[m] || !saves(it)) continue;
+            const fs::path dir = out / "rcf" / iterationName(it);
+            fs::create_directories(dir);
+            writeFileAtomically((dir / (experimentSlug(n) + "-" + detail::sideName(m) + ".csv")).string(),
+                                detail::kRailRcfHeader + rcf[m]);
+        }
+        if (TimeHistory* history = task.history()) {
+            const fs::path dir = out / "variables" / iterationName(it);
+            fs::create_directories(dir);
+            writeFileAtomically((dir / (experimentSlug(n) + ".csv")).string(), history->take());
+        }
     }
 
     // Eq. 16.21 for both rails; returns the largest depth.
@@ -135,23 +185,33 @@ struct Evolution {
 
     void record(int iteration) {
         const fs::path out(options.out);
-        const fs::path dir = out / "profiles" / iterationName(iteration);
-        fs::create_directories(dir);
+        fs::create_directories(detail::railProfileFile(out, iteration, 0).parent_path());
         std::string rows;
         char b[160];
         for (int m = 0; m < 2; ++m) {
-            const char* side = toString(static_cast<Side>(m));
-            writeProfile((dir / (std::string(side) + ".prf")).string(), current[m]);
+            const char* side = detail::sideName(m);
+            writeProfile(detail::railProfileFile(out, iteration, m).string(), current[m]);
             const RailControlParameters w = railControlParameters(current[m], reference[m]);
             std::snprintf(b, sizeof b, "%d,%.3f,%s,%.4f,%.4f,%.4f,%.4f\n", iteration,
                           iteration * project.wear.tonnage * 1e-9, side, 1e3 * w.W1, 1e3 * w.W2, 1e3 * w.W3, 1e3 * w.W4);
             rows += b;
         }
-        detail::append(out / kParametersFile, rows);
+        detail::append(out / kRailParametersFile, rows);
         csvBytes += rows.size();
+        if (project.outputs.wearDepth && iteration > 0) writeDepth(iteration);
+        lastSaved = current;
         detail::append(out / "run.log", log);
         logBytes += log.size();
         log.clear();
+    }
+
+    // wear-depth/iteration-NNNNNN.csv: the depth since the last saved iteration and in total.
+    void writeDepth(int iteration) const {
+        const fs::path file = detail::railDepthFile(options.out, iteration);
+        fs::create_directories(file.parent_path());
+        std::string text = "rail,arc_mm,iteration_depth_mm,total_depth_mm\n";
+        for (int m = 0; m < 2; ++m) text += detail::depthRows(detail::sideName(m), reference[m], lastSaved[m], current[m]);
+        writeFileAtomically(file.string(), text);
     }
 
     // What a saved state depends on: not the number of iterations (a run may be continued for
@@ -186,8 +246,8 @@ struct Evolution {
                         "continue with the settings it was started with", path);
         f >> iteration >> csvBytes >> logBytes;
         if (!f || iteration < 0 || iteration > project.wear.iterations) throw Error("the state file is damaged (position)", path);
-        current = detail::readProfilesExact(f, reference);
-        detail::cutBack(out / kParametersFile, csvBytes);
+        current = lastSaved = detail::readProfilesExact(f, reference);
+        detail::cutBack(out / kRailParametersFile, csvBytes);
         detail::cutBack(out / "run.log", logBytes);
         return iteration;
     }
@@ -195,9 +255,17 @@ struct Evolution {
     void startFiles() {
         const fs::path out(options.out);
         fs::remove(out / kStateFile);
-        writeFileAtomically((out / kParametersFile).string(), kParametersHeader);
+        writeFileAtomically((out / kRailParametersFile).string(), kRailParametersHeader);
         writeFileAtomically((out / "run.log").string(), "");
-        csvBytes = std::char_traits<char>::length(kParametersHeader);
+        csvBytes = std::char_traits<char>::length(kRailParametersHeader);
+        std::string list = "experiment,family,weight,speed_kmh,mass_t,alternatives\n";
+        char b[160];
+        for (std::size_t n = 0; n < experiments.size(); ++n) {
+            const Experiment& x = experiments[n];
+            std::snprintf(b, sizeof b, ",%.8g,%.4g,%.4g,", x.weight, 3.6 * x.speed, 1e-3 * x.mass);
+            list += std::to_string(n + 1) + "," + quoted(x.family) + b + quoted(x.alternatives) + "\n";
+        }
+        writeFileAtomically((out / "experiments.csv").string(), list);
     }
 
     void progress(int done) const {
@@ -235,14 +303,14 @@ RailWearResult runRailWear(const RailWearProject& project, const EvolutionOption
     result.iterations = first;
     for (int it = first; it < project.wear.iterations; ++it) {
         const auto t0 = std::chrono::steady_clock::now();
-        const auto h = e.runIteration();
+        const auto h = e.runIteration(it + 1);
         const auto t1 = std::chrono::steady_clock::now();
         const double depth = e.update(h, it + 1);
         char b[160];
         std::snprintf(b, sizeof b, "iteration %d: largest depth %.4f mm; runs %.2f s\n", it + 1, 1e3 * depth,
                       std::chrono::duration<double>(t1 - t0).count());
         e.log += b;
-        if ((it + 1) % project.saveEvery == 0 || it + 1 == project.wear.iterations) {
+        if (e.saves(it + 1)) {
             e.record(it + 1);
             e.saveState(it + 1);
         }

@@ -117,6 +117,24 @@ ExperimentSettings experimentSettings(const RailWearProject& project, const std:
     return s;
 }
 
+RailWearOutputs outputs(const XmlElement& e) {
+    e.allowAttributes({"save-every", "wear-depth", "variables-every", "variables-interval"});
+    e.allowChildren({"rcf"});
+    RailWearOutputs o;
+    o.saveEvery = e.integer("save-every", 1, 1, 100000);
+    o.wearDepth = e.flag("wear-depth", false);
+    o.variablesEvery = e.integer("variables-every", 0, 0, 100000);
+    o.variablesInterval = e.quantity("variables-interval", D::Time, 0.01, 1e-4, 1.0);
+    const auto rcf = e.children("rcf");
+    if (rcf.size() > 1) rcf[1].fail("one <rcf> per project (its rail attribute names left, right or both)");
+    for (const XmlElement& r : rcf) {
+        r.allowAttributes({"rail", "sections"});
+        o.rcfRails = detail::readSides(r, "rail");
+        o.rcfSections = r.integer("sections", 100, 1, 100000);
+    }
+    return o;
+}
+
 RailWearProject readRailWearProject(const std::string& path) {
     const io::XmlFile file(path, "railwear-rail-wear");
     const XmlElement root = file.root();
@@ -136,10 +154,7 @@ RailWearProject readRailWearProject(const std::string& path) {
     p.contact = root.child("contact") ? detail::readContact(*root.child("contact")) : RunSettings::defaultContact();
     if (const auto w = root.child("wear")) p.wear = wear(*w, p.wear);
     if (const auto q = root.child("quick")) p.quick = wear(*q, p.wear);
-    if (const auto r = root.child("results")) {
-        r->allowAttributes({"save-every"});
-        p.saveEvery = r->integer("save-every", 1, 1, 100000);
-    }
+    if (const auto r = root.child("results")) p.outputs = outputs(*r);
     if (const auto t = root.child("threads")) {
         t->allowAttributes({"value"});
         p.threads = t->integer("value", 0, 0, 256);

@@ -1,8 +1,12 @@
 #include "ResultsFiles.h"
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <map>
 
 #include "railwear/contact/Error.h"
+#include "railwear/wear/WearDepth.h"
 
 namespace railwear::detail {
 
@@ -26,5 +30,19 @@ void cutBack(const fs::path& path, std::uintmax_t size) {
     if (ec) throw Error("cannot cut the file back to its saved length: " + ec.message(), path.string());
 }
 
+std::string depthRows(const std::string& name, const Profile& reference, const Profile& before, const Profile& after) {
+    constexpr double kSpacing = 0.5e-3;
+    std::map<long, double> previous;
+    for (const DepthSample& d : wearDepth(reference, before, kSpacing)) previous[std::lround(d.arc / kSpacing)] = d.depth;
+    std::string rows;
+    char b[160];
+    for (const DepthSample& d : wearDepth(reference, after, kSpacing)) {
+        const auto p = previous.find(std::lround(d.arc / kSpacing));
+        if (p == previous.end()) continue;
+        std::snprintf(b, sizeof b, "%s,%.3f,%.6f,%.6f\n", name.c_str(), 1e3 * d.arc, 1e3 * (d.depth - p->second), 1e3 * d.depth);
+        rows += b;
+    }
+    return rows;
+}
 
 }  // namespace railwear::detail

@@ -1,6 +1,7 @@
 #pragma once
-// The layout of a wheel-wear results directory, shared by the run that writes it and the report
-// that reads it (internal header; the public description is in WheelWearEvolution.h).
+// The layout of wheel-wear and rail-wear results directories, shared by the runs that write them
+// and the reports that read them (internal header; the public descriptions are in
+// WheelWearEvolution.h and RailWearEvolution.h).
 
 #include <cstdio>
 #include <filesystem>
@@ -32,6 +33,26 @@ inline std::filesystem::path profileFile(const std::filesystem::path& dir, int s
 /// DIR/wear-depth/step-NNNNNN.csv
 inline std::filesystem::path depthFile(const std::filesystem::path& dir, int step) {
     return dir / "wear-depth" / (stepName(step) + ".csv");
+}
+
+inline constexpr const char* kRailParametersFile = "rail-control-parameters.csv";
+inline constexpr const char* kRailParametersHeader = "iteration,tonnage_Mt,rail,W1_mm,W2_mm,W3_mm,W4_mm\n";
+
+/// "iteration-NNNNNN".
+inline std::string iterationName(int iteration) {
+    char b[32];
+    std::snprintf(b, sizeof b, "iteration-%06d", iteration);
+    return b;
+}
+
+/// DIR/profiles/iteration-NNNNNN/side.prf
+inline std::filesystem::path railProfileFile(const std::filesystem::path& dir, int iteration, int side) {
+    return dir / "profiles" / iterationName(iteration) / (std::string(sideName(side)) + ".prf");
+}
+
+/// DIR/wear-depth/iteration-NNNNNN.csv
+inline std::filesystem::path railDepthFile(const std::filesystem::path& dir, int iteration) {
+    return dir / "wear-depth" / (iterationName(iteration) + ".csv");
 }
 
 }  // namespace railwear::detail

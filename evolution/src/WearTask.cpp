@@ -30,17 +30,26 @@ WearTask::WearTask(std::string name, const VehicleDescription& vehicle, std::sha
                    const ContactModel& contact, std::vector<std::shared_ptr<WheelsetTrackContact>> contacts,
                    const WearModel* wheelModel, const WearModel* railModel, double speed, double start,
                    double interval, double width,
-                   WearSection section, const Rcf& rcf)
+                   WearSection section, const Records& records)
     : name_(std::move(name)), speed_(speed), start_(start) {
     vehicle_ = std::make_unique<Vehicle>(system_, vehicle, std::move(track), contact, start, speed, std::move(contacts));
     for (const VehicleWheelset& w : vehicle_->wheelsets()) {
         recorders_.push_back(std::make_unique<WearRecorder>(w.force, wheelModel, railModel, width, section));
         system_.system.addEventReporter(new ContactReporter(w.force, *recorders_.back(), interval));
     }
-    for (const auto& [k, sides] : rcf.wheels) {
-        rcf_.emplace_back(k, std::make_unique<RcfRecorder>(sides, section));
+    for (const auto& [k, sides] : records.wheels) {
+        rcf_.emplace_back(k, RcfRecorder::wheels(sides, section));
         system_.system.addEventReporter(
-            new ContactReporter(vehicle_->wheelsets()[k].force, *rcf_.back().second, rcf.interval));
+            new ContactReporter(vehicle_->wheelsets()[k].force, *rcf_.back().second, records.wheelInterval));
+    }
+    if (records.rails[0] || records.rails[1])
+        for (std::size_t k = 0; k < vehicle_->wheelsets().size(); ++k) {
+            rcf_.emplace_back(k, RcfRecorder::rails(records.rails, section, records.railSections, static_cast<int>(k)));
+            system_.system.addEventReporter(new ContactReporter(vehicle_->wheelsets()[k].force, *rcf_.back().second, interval));
+        }
+    if (records.historyInterval > 0.0) {
+        history_ = std::make_unique<TimeHistory>(*vehicle_);
+        system_.system.addEventReporter(new TimeHistoryReporter(system_.system, *history_, records.historyInterval));
     }
     system_.system.realizeTopology();
     integrator_ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system_.system);
@@ -67,6 +76,7 @@ void WearTask::advanceTo(double station) {
 void WearTask::clearWear() {
     for (std::size_t k = 0; k < recorders_.size(); ++k) recorders_[k]->reset(vehicle_->wheelsets()[k].force);
     for (auto& r : rcf_) r.second->take();
+    if (history_) history_->take();
 }
 
 std::string WearTask::state() const {

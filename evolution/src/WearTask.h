@@ -1,7 +1,7 @@
 #pragma once
 // One (configuration, speed) run of a wheel-wear evolution: its own Simbody system with the
 // vehicle on the configuration's track, a WearRecorder per wheelset fed by ContactReporters,
-// and its integrator, advanced stretch by stretch (internal header).
+// what else it records, and its integrator, advanced stretch by stretch (internal header).
 
 #include <memory>
 #include <string>
@@ -10,16 +10,24 @@
 #include "RcfRecorder.h"
 #include "railwear/plugin/ContactReporter.h"
 #include "railwear/plugin/WearRecorder.h"
+#include "railwear/vehicles/TimeHistory.h"
 #include "railwear/vehicles/Vehicle.h"
 
 namespace railwear::detail {
 
 class WearTask {
 public:
-    /// Which wheels of which wheelset (0-based) record RCF data sets, how often [s].
-    struct Rcf {
+    /// What the run records besides wear (RcfRecorder.h, TimeHistory.h).
+    struct Records {
+        /// Wheel RCF data sets: which wheels of which wheelset (0-based), how often [s].
         std::vector<std::pair<int, std::array<bool, 2>>> wheels;
-        double interval = 0.0;
+        double wheelInterval = 0.0;
+        /// Rail RCF data sets: which rails (none: no data sets) under every wheelset, at how many
+        /// sections of the wear section.
+        std::array<bool, 2> rails{};
+        int railSections = 0;
+        /// Time histories (the list of variables) every `historyInterval` [s]; 0: none.
+        double historyInterval = 0.0;
     };
 
     /// The vehicle starts at station `start` (car body) on `track` with the shared `contacts`;
@@ -30,7 +38,7 @@ public:
              const ContactModel& contact, std::vector<std::shared_ptr<WheelsetTrackContact>> contacts,
              const WearModel* wheelModel, const WearModel* railModel, double speed, double start,
              double interval, double width,
-             WearSection section, const Rcf& rcf);
+             WearSection section, const Records& records);
 
     /// Integrates until the car body reaches station s (at the constant speed).
     void advanceTo(double station);
@@ -39,8 +47,11 @@ public:
 
     const Vehicle& vehicle() const { return *vehicle_; }
     const WearRecorder& recorder(std::size_t wheelset) const { return *recorders_[wheelset]; }
-    /// The RCF recorders, with their wheelsets (0-based), in the order asked.
+    /// The RCF recorders, with their wheelsets (0-based): the wheels' in the order asked, then
+    /// the rails' from the front wheelset.
     const std::vector<std::pair<int, std::unique_ptr<RcfRecorder>>>& rcf() const { return rcf_; }
+    /// The time histories (null when not asked for).
+    TimeHistory* history() const { return history_.get(); }
     double speed() const { return speed_; }
     double start() const { return start_; }
 
@@ -56,6 +67,7 @@ private:
     std::unique_ptr<Vehicle> vehicle_;
     std::vector<std::unique_ptr<WearRecorder>> recorders_;
     std::vector<std::pair<int, std::unique_ptr<RcfRecorder>>> rcf_;
+    std::unique_ptr<TimeHistory> history_;
     std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator_;
     std::unique_ptr<SimTK::TimeStepper> stepper_;
     std::string name_;

@@ -175,12 +175,12 @@ struct Evolution {
         const WearConfiguration& c = project.configurations[i];
         char name[160];
         std::snprintf(name, sizeof name, "%s at %.0f km/h", c.name.c_str(), 3.6 * c.speeds[j].speed);
-        WearTask::Rcf rcf;
-        for (const RcfWheels& w : project.rcf) rcf.wheels.emplace_back(w.wheelset - 1, w.sides);
-        rcf.interval = 2.0 * M_PI * vehicle.wheelset.radius / (c.speeds[j].speed * project.recordsPerRevolution);
+        WearTask::Records records;
+        for (const RcfWheels& w : project.rcf) records.wheels.emplace_back(w.wheelset - 1, w.sides);
+        records.wheelInterval = 2.0 * M_PI * vehicle.wheelset.radius / (c.speeds[j].speed * project.recordsPerRevolution);
         return std::make_unique<WearTask>(name, vehicles[i], tracks[i], project.contact, contacts[i], model.get(),
                                           nullptr, c.speeds[j].speed, halfLength[i] + 5.0, kSampleInterval, project.wear.interval,
-                                          WearSection{c.wearStart, c.length}, rcf);
+                                          WearSection{c.wearStart, c.length}, records);
     }
 
     // Every task goes on from the state it reached, rebuilt afresh on the new profiles: a run
@@ -324,7 +324,7 @@ struct Evolution {
                 for (int m = 0; m < 2; ++m)
                     if (!rows[m].empty())
                         writeFileAtomically((dir / (slug + "-" + wheelName(k + 1, m) + ".csv")).string(),
-                                            detail::kRcfHeader + rows[m]);
+                                            detail::kWheelRcfHeader + rows[m]);
             }
         }
     }
@@ -333,19 +333,8 @@ struct Evolution {
         const fs::path file = depthFile(options.out, step);
         fs::create_directories(file.parent_path());
         std::string text = "wheel,arc_mm,step_depth_mm,total_depth_mm\n";
-        char b[128];
         for (std::size_t w = 0; w < current.size(); ++w)
-            for (double s = 0.0; s <= reference[w].length(); s += 0.5e-3) {
-                const Eigen::Vector2d p = reference[w].position(s), n = reference[w].normal(s);
-                // Depth along the new profile's normal down to a profile: the distance to it.
-                auto depthTo = [&](const Profile& q) {
-                    const auto a = q.arcAtLateral(p.x());
-                    return a ? (p - q.position(*a)).dot(n) : 0.0;
-                };
-                std::snprintf(b, sizeof b, "ws%zu-%s,%.3f,%.6f,%.6f\n", w / 2 + 1, sideName(w % 2), 1e3 * s,
-                              1e3 * (depthTo(current[w]) - depthTo(before[w])), 1e3 * depthTo(current[w]));
-                text += b;
-            }
+            text += detail::depthRows(wheelName(static_cast<int>(w / 2 + 1), static_cast<int>(w % 2)), reference[w], before[w], current[w]);
         writeFileAtomically(file.string(), text);
     }
 

@@ -118,9 +118,7 @@ WheelWearProject readWheelWearProject(const std::string& path) {
             w.allowAttributes({"wheelset", "side"});
             RcfWheels wheels;
             wheels.wheelset = w.integer("wheelset", 1, 1, 64);
-            const std::string side = w.text("side", "both");
-            if (side != "left" && side != "right" && side != "both") w.fail("expected left, right or both", "side");
-            wheels.sides = {side != "right", side != "left"};
+            wheels.sides = detail::readSides(w, "side");
             p.rcf.push_back(wheels);
         }
     }

@@ -4,19 +4,20 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 
+#include "ReportPage.h"
 #include "ResultsLayout.h"
 #include "SvgPlot.h"
 #include "railwear/contact/AtomicFile.h"
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
-#include "railwear/contact/TextFile.h"
 
 namespace railwear {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::numberAt;
+using detail::outline;
 using detail::PlotSeries;
 using detail::SvgPlot;
 
@@ -32,22 +33,6 @@ using Wheel = std::pair<int, std::string>;  // (wheelset, side)
 
 std::string wheelName(const Wheel& w) { return detail::wheelName(w.first, w.second == "left" ? 0 : 1); }
 
-std::vector<std::string> fields(const std::string& line) {
-    std::vector<std::string> out;
-    std::istringstream in(line);
-    for (std::string f; std::getline(in, f, ',');) out.push_back(f);
-    return out;
-}
-
-// A numeric field of line `number` of `path`. @throws Error naming both
-double numberAt(const std::string& text, const fs::path& path, int number) {
-    try {
-        return io::parseNumber(text, "");
-    } catch (const Error& e) {
-        throw Error(e.message(), path.string(), number);
-    }
-}
-
 std::map<Wheel, std::vector<ParameterRow>> readParameters(const fs::path& path) {
     std::ifstream in(path);
     if (!in) throw Error("no control parameters here (not a wheel-wear results directory?)", path.string());
@@ -55,7 +40,7 @@ std::map<Wheel, std::vector<ParameterRow>> readParameters(const fs::path& path) 
     std::getline(in, line);
     std::map<Wheel, std::vector<ParameterRow>> rows;
     for (int number = 2; std::getline(in, line); ++number) {
-        const std::vector<std::string> f = fields(line);
+        const std::vector<std::string> f = detail::csvFields(line);
         if (f.size() != 11) throw Error("expected 11 comma-separated fields", path.string(), number);
         if (f[3] != "left" && f[3] != "right") throw Error("expected the side left or right", path.string(), number);
         ParameterRow r{static_cast<int>(numberAt(f[0], path, number)), numberAt(f[1], path, number), {}};
@@ -74,7 +59,7 @@ std::map<std::string, PlotSeries> readDepth(const fs::path& path, const std::map
     std::string line;
     std::getline(in, line);
     for (int number = 2; std::getline(in, line); ++number) {
-        const std::vector<std::string> f = fields(line);
+        const std::vector<std::string> f = detail::csvFields(line);
         const auto p = f.size() == 4 ? fresh.find(f[0]) : fresh.end();
         if (p == fresh.end()) throw Error("expected wheel,arc_mm,step_depth_mm,total_depth_mm of a known wheel", path.string(), number);
         PlotSeries& s = out[f[0]];
@@ -83,12 +68,6 @@ std::map<std::string, PlotSeries> readDepth(const fs::path& path, const std::map
         s.y.push_back(numberAt(f[3], path, number));
     }
     return out;
-}
-
-PlotSeries outline(const Profile& p, const std::string& name, bool dashed) {
-    PlotSeries s{name, {}, {}, dashed};
-    for (const Eigen::Vector2d& q : p.points()) s.x.push_back(1e3 * q.x()), s.y.push_back(1e3 * q.y());
-    return s;
 }
 
 std::string table(const std::map<Wheel, std::vector<ParameterRow>>& rows) {
@@ -122,12 +101,8 @@ std::string writeWheelWearReport(const std::string& resultsDir) {
     }
     char b[256];
     std::snprintf(b, sizeof b, "Wheel wear after %.0f km (%d wear steps)", mileage, last);
-    std::string html = std::string("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>") + b +
-                       "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1400px}"
-                       "svg{margin:4px;border:1px solid #eee;vertical-align:top}table{border-collapse:collapse;font-size:12px}"
-                       "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}</style></head><body>\n<h1>" +
-                       b + "</h1>\n<p>Results in <code>" + dir.string() + "</code>. Profiles in the profile's own "
-                       "coordinates (y towards the field side, z up, mm); dashed: worn.</p>\n";
+    std::string html = detail::pageStart(b, "<p>Results in <code>" + dir.string() + "</code>. Profiles in the profile's own "
+                                            "coordinates (y towards the field side, z up, mm); dashed: worn.</p>\n");
     html += "<h2>Control parameters [mm]</h2>\n" + table(rows);
 
     html += "<h2>Profiles: new and worn</h2>\n";
@@ -165,7 +140,7 @@ std::string writeWheelWearReport(const std::string& resultsDir) {
         }
         html += plot.render(std::string("parameter-") + kParameterNames[k], 640, 320);
     }
-    html += "</body></html>\n";
+    html += detail::kPageEnd;
     const std::string out = (dir / "report.html").string();
     writeFileAtomically(out, html);
     return out;

@@ -22,7 +22,7 @@ void usage() {
         "  params     wear control parameters of a wheel or rail profile (CSV on stdout)\n"
         "  simulate   a vehicle running along a track: time histories (CSV) and real-time factor\n"
         "  wheel-wear the wheel profile wear evolution of a project\n"
-        "  report     the HTML report of a wheel-wear results directory\n"
+        "  report     the HTML report of a wheel-wear or rail-wear results directory\n"
         "  rail-wear  the rail profile wear evolution of a project (--dry-run: its experiments)\n"
         "run 'railwear <command> --help' for the options of a command\n",
         stderr);

@@ -1,18 +1,28 @@
 // The rail-wear evolution: the manual's sample tree of alternatives and its weights, and short
 // runs of the AC4-type railcar — the rail head wears on tangent track, the high rail's gauge
-// corner in a tight curve, 1 and 2 threads agree bit for bit, and a run continued for more
-// iterations ends as one run straight through.
+// corner in a tight curve, 1 and 2 threads agree bit for bit, a run continued for more
+// iterations ends as one run straight through, and an iteration's other results hold what they
+// should: the wheel loads of the list of variables carry the vehicle's weight, the pressures of
+// the rail RCF data sets integrate to their patches' normal forces, the wear depth on the crown
+// is the loss of height; and the report draws it all.
 
 #include <gtest/gtest.h>
+#include <tinyxml2.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "Scratch.h"
+#include "Screenshot.h"
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
 #include "railwear/evolution/RailWearEvolution.h"
+#include "railwear/evolution/RailWearReport.h"
+#include "railwear/vehicles/VehicleFile.h"
 
 namespace railwear {
 namespace {
@@ -24,7 +34,7 @@ std::string read(const fs::path& path) { return test::readFile(path); }
 
 // The railcar at 40 and 60 km/h over a 20 m wear section; in a 350 m curve to the right (the
 // left rail high) if asked.
-RailWearProject project(const std::string& name, bool curve, int iterations) {
+RailWearProject project(const std::string& name, bool curve, int iterations, const std::string& results = "") {
     std::ostringstream s;
     s << "<railwear-rail-wear name=\"" << name << "\">\n"
       << "  <family name=\"AC4\" vehicle=\"" << RAILWEAR_SOURCE_DIR << "/examples/vehicles/railcar-ac4.xml\" weight=\"1\">\n"
@@ -36,7 +46,7 @@ RailWearProject project(const std::string& name, bool curve, int iterations) {
       << "  <irregularities spectrum=\"good\" seed=\"1\"/>\n"
       << "  <wear iterations=\"" << iterations << "\" tonnage=\"5 Mt\" section-start=\"20 m\" section-end=\"40 m\" model=\"archard\">"
       << "<parameter name=\"k-V\" value=\"1.6e-13\"/></wear>\n"
-      << "</railwear-rail-wear>\n";
+      << results << "</railwear-rail-wear>\n";
     const fs::path path = scratch() / (name + ".xml");
     std::ofstream(path) << s.str();
     return readRailWearProject(path.string());
@@ -64,6 +74,26 @@ double deepest(const std::string& out, int iteration, const char* rail, double f
         if (a && b) d = std::max(d, *a - *b);
     }
     return d;
+}
+
+// The rows of a CSV file after its header, as numbers (text fields as NaN).
+std::vector<std::vector<double>> rows(const fs::path& path, std::string* header = nullptr) {
+    std::istringstream in(read(path));
+    std::string line;
+    std::getline(in, line);
+    if (header) *header = line;
+    std::vector<std::vector<double>> out;
+    while (std::getline(in, line)) {
+        std::vector<double> r;
+        std::istringstream f(line);
+        for (std::string x; std::getline(f, x, ',');) {
+            char* end = nullptr;
+            const double v = std::strtod(x.c_str(), &end);
+            r.push_back(end == x.c_str() ? NAN : v);
+        }
+        out.push_back(r);
+    }
+    return out;
 }
 
 TEST(RailWearProject, TheSampleHas30ExperimentsWhoseWeightsAddUpToOne) {
@@ -125,6 +155,106 @@ TEST(RailWearEvolution, TheHighRailsGaugeCornerWearsInACurveAndContinueEndsAsOne
               read(scratch() / "curve-continued/rail-control-parameters.csv"));
     EXPECT_EQ(read(scratch() / "curve-straight/profiles/iteration-000002/left.prf"),
               read(scratch() / "curve-continued/profiles/iteration-000002/left.prf"));
+}
+
+TEST(RailWearEvolution, AnIterationSavesItsVariablesRailDataSetsAndWearDepth) {
+    const RailWearProject p = project("outputs", false, 1,
+                                      "<results wear-depth=\"true\" variables-every=\"1\" variables-interval=\"10 ms\">"
+                                      "<rcf rail=\"left\" sections=\"4\"/></results>\n");
+    run(p, "outputs", 2);
+    const fs::path out = scratch() / "outputs";
+    EXPECT_EQ(rows(out / "experiments.csv").size(), 2u);
+
+    // The list of variables: the wheel loads Q of the four wheelsets carry the vehicle's weight.
+    std::string header;
+    const auto history = rows(out / "variables/iteration-000001/experiment-001.csv", &header);
+    ASSERT_GT(history.size(), 100u);
+    std::vector<int> q;
+    std::istringstream names(header);
+    int column = 0;
+    for (std::string n; std::getline(names, n, ','); ++column)
+        if (n.find("_Q_") != std::string::npos) q.push_back(column);
+    ASSERT_EQ(q.size(), 8u);
+    // After the start's transient (the vehicle is set down on the nominal track, not on its
+    // irregularities: see the closing note).
+    double load = 0.0;
+    int samples = 0;
+    for (const auto& r : history)
+        if (r[0] >= 0.5) {
+            for (int c : q) load += r[c];
+            ++samples;
+        }
+    const VehicleDescription railcar = readVehicle(std::string(RAILWEAR_SOURCE_DIR) + "/examples/vehicles/railcar-ac4.xml");
+    EXPECT_NEAR(1e3 * load / samples / (vehicleMass(railcar) * 9.81), 1.0, 0.01);
+
+    // The left rail's data sets: every wheelset at every section, pressures summing to N.
+    EXPECT_FALSE(fs::exists(out / "rcf/iteration-000001/experiment-001-right.csv"));
+    const auto rcf = rows(out / "rcf/iteration-000001/experiment-001-left.csv", &header);
+    EXPECT_EQ(header.substr(0, 39), "section,section_station_m,wheelset,time");
+    // (section, wheelset, patch) → normal force, Σ p·Δx·Δη over the strips, strip positions.
+    struct Patch {
+        double normal = 0.0, integral = 0.0;
+        std::map<double, std::vector<std::pair<double, double>>> strips;  // η → (x, p)
+    };
+    std::map<std::array<int, 3>, Patch> patches;
+    for (const auto& r : rcf) {
+        Patch& a = patches[{static_cast<int>(r[0]), static_cast<int>(r[2]), static_cast<int>(r[4])}];
+        a.normal = r[5];
+        a.strips[r[8]].emplace_back(r[7], r[9]);
+    }
+    std::set<std::pair<int, int>> seen;
+    int checked = 0;
+    for (auto& [key, a] : patches) {
+        seen.insert({key[0], key[1]});
+        if (a.strips.size() < 2) continue;
+        const double eta = std::next(a.strips.begin())->first - a.strips.begin()->first;  // strip width [mm]
+        for (const auto& [e, elements] : a.strips) {
+            const double dx = std::abs(elements[0].first - elements[1].first);  // element length [mm]
+            for (const auto& [x, pressure] : elements) a.integral += pressure * dx * eta;  // MPa·mm² = N
+        }
+        EXPECT_NEAR(a.integral / a.normal, 1.0, 0.01) << "section " << key[0] << " wheelset " << key[1];
+        ++checked;
+    }
+    EXPECT_EQ(seen.size(), 16u);  // 4 sections × 4 wheelsets
+    EXPECT_GE(checked, 16);
+
+    // The wear depth on the crown, where the normal is nearly vertical, is the loss of height at
+    // the same lateral position; after the first iteration the iteration's depth is the total.
+    const Profile fresh = loadProfile((out / "profiles/iteration-000000/left.prf").string(), ProfileKind::Rail);
+    const Profile worn = loadProfile((out / "profiles/iteration-000001/left.prf").string(), ProfileKind::Rail);
+    std::vector<double> deepest{0.0, 0.0, 0.0, 0.0};
+    double arc = -1.0;
+    for (const auto& r : rows(out / "wear-depth/iteration-000001.csv")) {
+        EXPECT_DOUBLE_EQ(r[2], r[3]);
+        if (r[1] < arc) break;  // the left rail's rows end where the right's begin
+        arc = r[1];
+        const double y = fresh.position(1e-3 * r[1]).x();
+        if (std::abs(y) < 15e-3 && r[3] > deepest[3]) deepest = r;
+    }
+    ASSERT_GT(deepest[3], 1e-3);  // [mm]
+    const double y = fresh.position(1e-3 * deepest[1]).x();
+    EXPECT_NEAR(deepest[3], 1e3 * (*fresh.heightAt(y) - *worn.heightAt(y)), 0.01 * deepest[3]);
+}
+
+TEST(RailWearEvolution, TheReportDrawsRailsDepthAndParametersAgainstTonnage) {
+    run(project("report", true, 2, "<results wear-depth=\"true\"/>\n"), "report", 2);
+    const std::string page = read(writeRailWearReport((scratch() / "report").string(), {5.0}));
+    // Every plot is well-formed SVG: each rail whole and its gauge corner, the depth, W1-W4.
+    int plots = 0;
+    for (std::size_t at = page.find("<svg"); at != std::string::npos; at = page.find("<svg", at + 1), ++plots) {
+        const std::string svg = page.substr(at, page.find("</svg>", at) + 6 - at);
+        tinyxml2::XMLDocument doc;
+        EXPECT_EQ(doc.Parse(svg.c_str()), tinyxml2::XML_SUCCESS) << "plot " << plots;
+    }
+    EXPECT_EQ(plots, 2 * 2 + 1 + 4);
+    for (const char* title : {"Rail wear after 10 Mt (2 iterations)", "left rail: gauge corner", "5 Mt", "Accumulated wear depth",
+                              "W3 [mm]"})
+        EXPECT_NE(page.find(title), std::string::npos) << title;
+
+    if (!test::haveChromium()) GTEST_SKIP() << "no /usr/bin/chromium: the page was not rendered";
+    const fs::path png = scratch() / "rail-report.png";
+    ASSERT_EQ(test::screenshot(scratch() / "report/report.html", png, scratch()), 0);
+    EXPECT_GT(fs::file_size(png), 20000u);  // a blank page is a few kB
 }
 
 }  // namespace

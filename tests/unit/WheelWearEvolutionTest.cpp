@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "Scratch.h"
+#include "Screenshot.h"
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
 #include "railwear/evolution/WheelWearEvolution.h"
@@ -228,14 +229,9 @@ TEST_F(CurveRun, ReportDrawsProfilesWearDepthAndParameters) {
         EXPECT_NE(page.find(title), std::string::npos) << title;
 
     // Rendered by a browser where one is installed (apt-get install chromium).
-    if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "no /usr/bin/chromium: the page was not rendered";
+    if (!test::haveChromium()) GTEST_SKIP() << "no /usr/bin/chromium: the page was not rendered";
     const fs::path png = scratch() / "report.png";
-    const std::string command = "/usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-                                "--disable-background-networking --disable-component-update --disable-sync "
-                                "--user-data-dir=" + (scratch() / "chromium").string() +
-                                " --window-size=1400,2000 --screenshot=" + png.string() + " file://" +
-                                (scratch() / "curve-1/report.html").string() + " > /dev/null 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0);
+    ASSERT_EQ(test::screenshot(scratch() / "curve-1/report.html", png, scratch()), 0);
     EXPECT_GT(fs::file_size(png), 20000u);  // a blank page is a few kB
 }
 

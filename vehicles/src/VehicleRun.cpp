@@ -1,58 +1,17 @@
 #include "railwear/vehicles/VehicleRun.h"
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
+#include "railwear/vehicles/TimeHistory.h"
 #include "railwear/vehicles/Vehicle.h"
 
 namespace railwear {
 namespace {
 
 constexpr double kLeadTangent = 50.0;  // before a curve [m]
-
-std::string header(const Vehicle& v) {
-    std::string h = "time_s,s_m";
-    for (const VehicleWheelset& w : v.wheelsets()) {
-        const std::string p = ",ws" + w.name + "_";
-        h += p + "y_mm" + p + "yaw_mrad";
-        for (const char* q : {"Q", "Y", "YQ", "Fx", "Fy"})
-            for (const char* side : {"left", "right"})
-                h += p + q + "_" + side + (std::string(q) == "YQ" ? "" : "_kN");
-    }
-    return h + "\n";
-}
-
-void append(std::string& csv, const Vehicle& v, const SimTK::State& s, RunResult& r) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.4f,%.3f", s.getTime(), v.start() + v.speed() * s.getTime());
-    csv += buf;
-    for (const VehicleWheelset& w : v.wheelsets()) {
-        const WheelsetTrackGeometry& g = w.force.getGeometry(s);
-        const WheelsetLoads& l = w.force.getLoads(s);
-        std::snprintf(buf, sizeof buf, ",%.4f,%.4f", 1e3 * g.placement.pose.y, 1e3 * g.placement.pose.yaw);
-        csv += buf;
-        r.maxLateral = std::max(r.maxLateral, std::abs(g.placement.pose.y));
-        double values[5][2];
-        for (int k = 0; k < 2; ++k) {
-            const WheelForces& f = l.forces[k];
-            const double yq = f.Q > 0.0 ? f.Y / f.Q : 0.0;
-            r.maxYQ = std::max(r.maxYQ, yq);
-            values[0][k] = 1e-3 * f.Q;
-            values[1][k] = 1e-3 * f.Y;
-            values[2][k] = yq;
-            values[3][k] = 1e-3 * f.creepLongitudinal;
-            values[4][k] = 1e-3 * f.creepLateral;
-        }
-        for (auto& q : values) {
-            std::snprintf(buf, sizeof buf, ",%.4f,%.4f", q[0], q[1]);
-            csv += buf;
-        }
-    }
-    csv += "\n";
-}
 
 }  // namespace
 
@@ -102,14 +61,14 @@ RunResult runVehicle(const VehicleDescription& description, const RunSettings& r
     SimTK::TimeStepper stepper(system.system, integrator);
     stepper.initialize(vehicle.initialState());
     RunResult result;
-    result.csv = header(vehicle);
+    TimeHistory history(vehicle);
     const auto wall = std::chrono::steady_clock::now();
     try {
         for (double t = run.sampleInterval; t <= duration + 1e-9; t += run.sampleInterval) {
             stepper.stepTo(t);
             const SimTK::State& s = integrator.getState();
             system.system.realize(s, SimTK::Stage::Dynamics);
-            append(result.csv, vehicle, s, result);
+            history.sample(s);
         }
     } catch (const std::exception& e) {
         const double t = integrator.getState().getTime();
@@ -119,6 +78,9 @@ RunResult runVehicle(const VehicleDescription& description, const RunSettings& r
         result.failure = where + (derailed ? *derailed : std::string(e.what()));
     }
     result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+    result.csv = history.take();
+    result.maxYQ = history.maxYQ();
+    result.maxLateral = history.maxLateral();
     result.simulated = integrator.getState().getTime();  // less than asked where the run failed
     result.steps = integrator.getNumStepsTaken();
     result.evaluations = integrator.getNumRealizations();

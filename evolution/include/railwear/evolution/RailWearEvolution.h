@@ -9,12 +9,20 @@
 /// into depth δ = w̃/((S_e − S_b)·h) (16.21) and applied to both rails; the total tonnage is
 /// N_it·M_it (16.19). Rails keep the mounting of the new profiles.
 ///
-/// Results in the output directory: rail-control-parameters.csv
-/// (`iteration,tonnage_Mt,rail,W1_mm,W2_mm,W3_mm,W4_mm`, iteration 0 the new profiles),
-/// profiles/iteration-NNNNNN/{left,right}.prf, run.log, state.rwstate (the rail profiles and
-/// the position), from which --continue resumes at the last saved iteration with results
-/// identical to an uninterrupted run. The CSV and log grow by appending (see
-/// WheelWearEvolution.h), the rest is written atomically.
+/// Results in the output directory, every saved iteration (RailWearOutputs) and the last:
+/// - rail-control-parameters.csv (`iteration,tonnage_Mt,rail,W1_mm,W2_mm,W3_mm,W4_mm`, iteration
+///   0 the new profiles) and profiles/iteration-NNNNNN/{left,right}.prf;
+/// - experiments.csv: the numerical experiments (number, family, weight α_i·β_ij, speed, mass,
+///   alternatives), written at the start;
+/// - wear-depth/iteration-NNNNNN.csv when asked: `rail,arc_mm,iteration_depth_mm,total_depth_mm`
+///   along the new profile's normal, since the last saved iteration and in total;
+/// - rcf/iteration-NNNNNN/experiment-NNN-{left,right}.csv, the rails' RCF data sets when asked:
+///   the patches under every wheelset as it passes each rail section (RcfRecorder.h's columns);
+/// - variables/iteration-NNNNNN/experiment-NNN.csv, the list of variables every
+///   `variablesEvery` iterations (TimeHistory.h's columns);
+/// - run.log, and state.rwstate (the rail profiles and the position), from which --continue
+///   resumes at the last saved iteration with results identical to an uninterrupted run. The CSV
+///   and log grow by appending (see WheelWearEvolution.h), the rest is written atomically.
 
 #include "railwear/evolution/RailWearProject.h"
 #include "railwear/evolution/WheelWearEvolution.h"

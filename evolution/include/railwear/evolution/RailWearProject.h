@@ -15,6 +15,7 @@
 /// `friction-left-side`, `friction-right-side` (gauge faces). Values are written as in
 /// identifier files, with units ("84.5 t", "40 km/h").
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,6 +62,17 @@ struct RailWearSettings {
     WearParameters parameters;
 };
 
+/// What an iteration saves besides the rail profiles and W1–W4 (all every `saveEvery`
+/// iterations and at the last; the time histories every `variablesEvery`).
+struct RailWearOutputs {
+    int saveEvery = 1;
+    bool wearDepth = false;          ///< wear-depth/iteration-NNNNNN.csv
+    int variablesEvery = 0;          ///< the list of variables (TimeHistory.h); 0: never
+    double variablesInterval = 0.01; ///< their sampling [s]
+    std::array<bool, 2> rcfRails{};  ///< RCF data sets of the left / right rail
+    int rcfSections = 100;           ///< at so many sections of the wear section
+};
+
 struct RailWearProject {
     std::string name, file;
     std::vector<VehicleFamily> families;  ///< α_i add up to 1
@@ -68,7 +80,7 @@ struct RailWearProject {
     ContactModel contact;
     RailWearSettings wear;
     std::optional<RailWearSettings> quick;  ///< the README's default run
-    int saveEvery = 1;                      ///< iterations between saved results
+    RailWearOutputs outputs;
     int threads = 0;
 };
 
