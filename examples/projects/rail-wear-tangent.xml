@@ -75,5 +75,9 @@
   <!-- The quick setting (the default of railwear rail-wear): one iteration of 10 Mt over the
        first 20 m of the wear section. -->
   <quick iterations="1" tonnage="10 Mt" section-end="70 m"/>
-  <results save-every="1"/>
+  <!-- Profiles, W1-W4 and wear depth every iteration; the list of variables (time histories of
+       every experiment, about 1.5 MB each over 800 m) every 25 iterations and at the last. The
+       manual's RCF data sets of 100 rail sections would add 12-24 MB per experiment and rail per
+       iteration: add <rcf rail="both" sections="100"/> here when they are wanted. -->
+  <results save-every="1" wear-depth="true" variables-every="25" variables-interval="20 ms"/>
 </railwear-rail-wear>

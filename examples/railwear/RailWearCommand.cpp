@@ -15,7 +15,9 @@ constexpr const char* kHelp =
     "usage: railwear rail-wear PROJECT.xml --out DIR [--threads N] [--continue] [--full] [--quiet] [--dry-run]\n"
     "Runs every numerical experiment of every vehicle family on the track's rails, iteration by\n"
     "iteration, and writes DIR/rail-control-parameters.csv, the rail profiles of every saved\n"
-    "iteration, run.log and a state file that --continue resumes from. --dry-run lists the tree of\n"
+    "iteration, experiments.csv, run.log and a state file that --continue resumes from; as the\n"
+    "project's <results> ask, wear depth, the list of variables and RCF data sets (see README).\n"
+    "railwear report DIR draws the results. --dry-run lists the tree of\n"
     "alternatives (experiments and weights) and stops. Without --full the project's <quick>\n"
     "setting runs.\n";
 

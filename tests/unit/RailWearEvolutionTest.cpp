@@ -175,17 +175,17 @@ TEST(RailWearEvolution, AnIterationSavesItsVariablesRailDataSetsAndWearDepth) {
     for (std::string n; std::getline(names, n, ','); ++column)
         if (n.find("_Q_") != std::string::npos) q.push_back(column);
     ASSERT_EQ(q.size(), 8u);
-    // After the start's transient (the vehicle is set down on the nominal track, not on its
-    // irregularities: see the closing note).
-    double load = 0.0;
-    int samples = 0;
-    for (const auto& r : history)
-        if (r[0] >= 0.5) {
-            for (int c : q) load += r[c];
-            ++samples;
-        }
+    // The wheelsets start on their irregular rails: no start transient of more than 25 %.
     const VehicleDescription railcar = readVehicle(std::string(RAILWEAR_SOURCE_DIR) + "/examples/vehicles/railcar-ac4.xml");
-    EXPECT_NEAR(1e3 * load / samples / (vehicleMass(railcar) * 9.81), 1.0, 0.01);
+    const double weight = 1e-3 * vehicleMass(railcar) * 9.81;  // [kN]
+    double load = 0.0;
+    for (const auto& r : history) {
+        double now = 0.0;
+        for (int c : q) now += r[c];
+        load += now;
+        if (r[0] < 0.05) EXPECT_NEAR(now / weight, 1.0, 0.25) << "at t = " << r[0] << " s";
+    }
+    EXPECT_NEAR(load / history.size() / weight, 1.0, 0.01);
 
     // The left rail's data sets: every wheelset at every section, pressures summing to N.
     EXPECT_FALSE(fs::exists(out / "rcf/iteration-000001/experiment-001-right.csv"));

@@ -1,5 +1,7 @@
 #include "railwear/vehicles/Vehicle.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <filesystem>
 
@@ -227,8 +229,17 @@ SimTK::State Vehicle::initialState() const {
     SimTK::State state = system_.system.getDefaultState();
     for (const Body& b : bodies_) {
         const TrackPoint p = track_->layout.at(start_ + b.position[0]);
-        const Eigen::Matrix3d R = p.rotation();
-        const Eigen::Vector3d x = p.origin() + R * Eigen::Vector3d(0.0, b.position[1], b.position[2]);
+        Eigen::Matrix3d R = p.rotation();
+        Eigen::Vector3d x = p.origin() + R * Eigen::Vector3d(0.0, b.position[1], b.position[2]);
+        if (b.wheelset) {
+            // Onto its rails as the irregularities displace them: set on the design track, a
+            // wheel over a raised rail would start metres of force deep into it (MN, not kN).
+            const double s = start_ + b.position[0];
+            const RailDeviation l = track_->irregularities.rail(Side::Left, s), r = track_->irregularities.rail(Side::Right, s);
+            const double spacing = description_.wheelset.backToBack + 2.0 * 0.070;  // tread datum points
+            x += R * Eigen::Vector3d(0.0, 0.5 * (l.lateral + r.lateral), 0.5 * (l.vertical + r.vertical));
+            R = R * Eigen::AngleAxisd((l.vertical - r.vertical) / spacing, Eigen::Vector3d::UnitX()).toRotationMatrix();
+        }
         b.body.setQToFitTransform(state, SimTK::Transform(toSimTK(R), toSimTK(x)));
         Eigen::Vector3d w(0.0, 0.0, speed_ * p.curvature);
         if (b.wheelset) w += R * Eigen::Vector3d(0.0, speed_ / description_.wheelset.radius, 0.0);
