@@ -48,6 +48,7 @@ struct TrackSetup {
     TrackGauge gauge{1.5, 0.0, 0.0};  // the apexes 0.75 m from the centre
     double friction = 0.3;
     InertialRailParameters inertialRail;
+    Irregularities irregularities;
 };
 
 inline ContactModel model(double damping) {
@@ -69,7 +70,7 @@ struct FreeWheelset : RailSystem {
     // On inertial rails, if asked, carried along from station `railStart` at `railSpeed`.
     FreeWheelset(const TrackSetup& t, const ContactModel& m, bool inertialRails = false,
                  double railStart = 0.0, double railSpeed = 0.0) {
-        track = std::make_shared<Track>(Track{t.layout, Rails{t.rail, t.rail, t.gauge, {}}, {},
+        track = std::make_shared<Track>(Track{t.layout, Rails{t.rail, t.rail, t.gauge, {}}, t.irregularities,
                                               inertialRails ? TrackModel::InertialRails : TrackModel::RigidRails,
                                               t.inertialRail});
         for (RailFriction& f : track->rails.friction) f.head = f.gaugeSide = t.friction;
@@ -110,6 +111,10 @@ struct FreeWheelset : RailSystem {
         ContactWorkspace ws;
         WheelsetPose pose = contact->geometry().solveRigid(y, yaw, std::nullopt, ws);
         pose.z += lift;
+        // On rails rolled by a cross-level, rolled with them about the track centre.
+        const double roll = track->railRoll(s);
+        pose = {std::cos(roll) * pose.y - std::sin(roll) * pose.z, std::sin(roll) * pose.y + std::cos(roll) * pose.z,
+                pose.roll + roll, pose.yaw};
         // Spin about the axle, plus the track's turning rate in curves.
         const Eigen::Vector3d axle(-std::sin(yaw), std::cos(yaw), 0.0);
         const Eigen::Vector3d w = spin * speed / kR0 * axle +

@@ -183,7 +183,9 @@ TEST(RailWearEvolution, AnIterationSavesItsVariablesRailDataSetsAndWearDepth) {
         double now = 0.0;
         for (int c : q) now += r[c];
         load += now;
-        if (r[0] < 0.05) EXPECT_NEAR(now / weight, 1.0, 0.25) << "at t = " << r[0] << " s";
+        if (r[0] < 0.05) {
+            EXPECT_NEAR(now / weight, 1.0, 0.25) << "at t = " << r[0] << " s";
+        }
     }
     EXPECT_NEAR(load / history.size() / weight, 1.0, 0.01);
 

@@ -10,12 +10,14 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <fstream>
 #include <memory>
 
 #include "railwear/contact/Conicity.h"
 #include "railwear/contact/QuasiStaticContact.h"
 #include "railwear/contact/StandardProfiles.h"
 #include "FreeWheelset.h"
+#include "TestData.h"
 #include "railwear/plugin/ContactReporter.h"
 
 using namespace railwear;
@@ -81,9 +83,23 @@ TEST(WheelRailForce, FreeWheelsetCurvesWithThePureRollingRadiusDifference) {
         << "mean y " << 1e3 * y << " mm, Δr " << f.rollingRadiusDifference << " m";
 }
 
-TEST(WheelRailForce, EnergyIsConservedWithoutFrictionAndDamping) {
+// Frictionless and undamped, the contact force is elastic: the energy comes back after each
+// bounce, on level rails and on rails rolled by 8 mm of cross-level (whose contact forces must
+// turn with them).
+class EnergyIsConserved : public ::testing::TestWithParam<double> {};
+
+TEST_P(EnergyIsConserved, WithoutFrictionAndDamping) {
     TrackSetup t;
     t.friction = 0.0;
+    if (GetParam() != 0.0) {
+        const std::string path = test::scratchFile("crosslevel-energy.csv");
+        {
+            std::ofstream f(path);
+            f << "s_m,alignment_mm,level_mm,crosslevel_mm,gauge_mm\n";
+            for (int i = 0; i <= 300; ++i) f << i << ",0,0," << 1e3 * GetParam() << ",0\n";
+        }
+        t.irregularities = Irregularities::read(path);
+    }
     FreeWheelset w(t, model(0.0));
     const double lift = 0.2e-3;
     const SimTK::State initial = w.start(5.0, 0.0, 0.0, 10.0, 1.0, lift);
@@ -103,6 +119,7 @@ TEST(WheelRailForce, EnergyIsConservedWithoutFrictionAndDamping) {
     const double exchanged = kMass * 9.81 * lift;
     EXPECT_LT(worst, 1e-3 * exchanged) << "worst drift " << worst << " J of " << exchanged << " J";
 }
+INSTANTIATE_TEST_SUITE_P(WheelRailForce, EnergyIsConserved, ::testing::Values(0.0, 8e-3));
 
 TEST(WheelRailForce, FrictionalWorkEqualsTheEnergyLost) {
     TrackSetup t;

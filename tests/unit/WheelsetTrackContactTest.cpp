@@ -1,11 +1,13 @@
 // A wheelset's contact on the track in Ground coordinates: the pose relative to a canted,
 // curving track frame is recovered exactly, each wheel is looked up against its own displaced
-// rail, and leaving the table or the section is a clear error.
+// rail, rails rolled by the cross-level with the wheelset give the level contact turned, and
+// leaving the table or the section is a clear error.
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <fstream>
 
 #include "TestData.h"
@@ -75,16 +77,72 @@ TEST(WheelsetTrackContact, EachWheelMeetsItsOwnDisplacedRail) {
     const auto [R, p] = inGround(*track, s, pose);
     WheelsetTrackGeometry g;
     contact.locate(R, p, s, g);
-    EXPECT_NEAR(g.railPose[0].y, pose.y - 1e-3 - 2e-3, 1e-9);  // irregularity + half the widening
-    EXPECT_NEAR(g.railPose[0].z, pose.z + 0.5e-3, 1e-9);
-    EXPECT_NEAR(g.railPose[1].y, pose.y + 2e-3, 1e-9);
-    EXPECT_NEAR(g.railPose[1].z, pose.z - 1e-3, 1e-9);
+    // Each rail shifted laterally by its irregularity and half the widening, both by the level
+    // (0.25 mm), rolled by the cross-level (-1.5 mm over the cant base) about the track centre.
+    const double roll = -1.5e-3 / cantBase(track->rails.gauge), level = 0.25e-3;
+    const double lateral[2] = {1e-3 + 2e-3, -2e-3};
+    for (int k = 0; k < 2; ++k) {
+        const double dy = pose.y - lateral[k], dz = pose.z - level;
+        EXPECT_NEAR(g.railPose[k].y, std::cos(roll) * dy + std::sin(roll) * dz, 1e-9) << k;
+        EXPECT_NEAR(g.railPose[k].z, -std::sin(roll) * dy + std::cos(roll) * dz, 1e-9) << k;
+        EXPECT_NEAR(g.railPose[k].roll, -roll, 1e-12) << k;
+    }
     // The left contact is the table's at the left rail's relative y.
     WheelsetContact direct;
-    ASSERT_TRUE(contact.table().lookup(pose.y - 3e-3, 0.0, direct));
+    ASSERT_TRUE(contact.table().lookup(g.railPose[0].y, 0.0, direct));
     const SideContact& left = g.contact[0].side(Side::Left);
     ASSERT_EQ(left.count, direct.side(Side::Left).count);
     EXPECT_NEAR(left.points[0].geometry.railLateral, direct.side(Side::Left).points[0].geometry.railLateral, 1e-9);
+}
+
+TEST(WheelsetTrackContact, AWheelsetRolledWithTheCrossLevelSeesLevelRails) {
+    // 6 mm of cross-level: the rails and a wheelset rolled with them about the track centre are
+    // the level case turned rigidly about the track's x axis — the same contact, the loads turned.
+    const std::string path = test::scratchFile("irregularities-crosslevel.csv");
+    {
+        std::ofstream f(path);
+        f << "s_m,left_lateral_mm,left_vertical_mm,right_lateral_mm,right_vertical_mm\n";
+        for (int i = 0; i <= 250; ++i) f << i << ",0.0,3.0,0.0,-3.0\n";
+    }
+    const auto level = cantedCurve(), canted = cantedCurve(Irregularities::read(path));
+    const Profile wheel = makeS1002();
+    const WheelsetDimensions dims{1.360, 0.070, 0.46};
+    const WheelsetTrackContact flat(level, wheel, wheel, dims, ContactModel{}), rolled(canted, wheel, wheel, dims, ContactModel{});
+    const double s = 5.0;  // on the tangent
+    WheelsetPose pose{3e-3, 0.46, 0.0, 1e-3};
+    WheelsetTrackGeometry g0, g1;
+    {
+        WheelsetContact c;
+        ASSERT_TRUE(flat.table().lookup(pose.y, pose.yaw, c));
+        pose.z = c.pose.z - 0.1e-3;  // 0.1 mm into both rails
+        pose.roll = c.pose.roll;
+    }
+    const auto [R0, p0] = inGround(*level, s, pose);
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(6e-3 / cantBase(level->rails.gauge), Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Matrix3d track = level->layout.at(s).rotation();
+    const Eigen::Vector3d centre = level->layout.at(s).origin();
+    const Eigen::Matrix3d R1 = track * turn * track.transpose() * R0;
+    const Eigen::Vector3d p1 = centre + track * turn * track.transpose() * (p0 - centre);
+    flat.locate(R0, p0, s, g0);
+    rolled.locate(R1, p1, s, g1);
+    for (int k = 0; k < 2; ++k) {
+        EXPECT_NEAR(g1.railPose[k].y, g0.railPose[k].y, 1e-10) << k;
+        EXPECT_NEAR(g1.railPose[k].z, g0.railPose[k].z, 1e-10) << k;
+        EXPECT_NEAR(g1.railPose[k].roll, g0.railPose[k].roll, 1e-12) << k;
+    }
+    const double v = 20.0;
+    PatchSet a, b;
+    WheelsetLoads la, lb;
+    flat.solve(g0, track * Eigen::Vector3d(v, 0, 0), R0.col(1) * (v / 0.46), a, la);
+    rolled.solve(g1, track * Eigen::Vector3d(v, 0, 0), R1.col(1) * (v / 0.46), b, lb);
+    ASSERT_EQ(a.count, b.count);
+    ASSERT_GE(a.count, 2);
+    for (int i = 0; i < a.count; ++i) EXPECT_NEAR(b.patches[i].normalForce, a.patches[i].normalForce, 1e-6 * a.patches[i].normalForce);
+    for (int k = 0; k < 2; ++k) {
+        const Eigen::Vector3d expected = track * turn * track.transpose() * la.wheel[k].force;
+        EXPECT_LT((lb.wheel[k].force - expected).norm(), 1e-6 * expected.norm()) << k;
+    }
+    EXPECT_GT(la.wheel[0].force.norm(), 1e3);  // loaded: kN
 }
 
 TEST(WheelsetTrackContact, LeavingTheTableOrTheSectionIsAnError) {

@@ -94,19 +94,27 @@ void WheelsetTrackContact::locate(const Eigen::Matrix3d& rotation, const Eigen::
                                   double guess, WheelsetTrackGeometry& out,
                                   const std::array<Frame, 2>* railFrames) const {
     out.placement = placeOnTrack(track_->layout, rotation, position, guess);
+    const TrackPlacement& p = out.placement;
+    // The rails as the irregularities displace them: each shifted by its lateral deviation and
+    // both by the level, rolled as a pair by the cross-level about the track centre, as cant
+    // rolls the track frame. The contact table is of level rails: a wheelset following the
+    // rails' roll must see them level, or its roll relative to them (r·φ of lateral motion at
+    // the wheel's tread and flange) would be lost.
+    const RailDeviation left = track_->railDeviation(Side::Left, p.s), right = track_->railDeviation(Side::Right, p.s);
+    const Eigen::Matrix3d roll = Eigen::AngleAxisd(track_->railRoll(p.s), Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const double level = 0.5 * (left.vertical + right.vertical);
     for (Side side : {Side::Left, Side::Right}) {
         const int k = static_cast<int>(side);
-        const RailDeviation d = track_->railDeviation(side, out.placement.s);
-        WheelsetPose& pose = out.railPose[k];
-        if (railFrames) {
+        Frame rail{roll, Eigen::Vector3d(0.0, (side == Side::Left ? left : right).lateral, level)};
+        out.railAxes[k] = roll;
+        if (railFrames) {  // an inertial rail's own displacement from its carrier comes first
+            // (its loads stay in the irregular rails' axes: turned by the rail body's own roll
+            // as well, the undamped rails' energy test drifted 0.3 % instead of 0.05 %)
             const Frame& shift = (*railFrames)[k];
-            const TrackPlacement& p = out.placement;
-            pose = poseRelativeTo({p.rotation * shift.rotation, p.origin + p.rotation * shift.origin}, rotation, position);
-        } else {
-            pose = out.placement.pose;
+            rail = {shift.rotation * rail.rotation, shift.origin + shift.rotation * rail.origin};
         }
-        pose.y -= d.lateral;
-        pose.z -= d.vertical;
+        WheelsetPose& pose = out.railPose[k];
+        pose = poseRelativeTo({p.rotation * rail.rotation, p.origin + p.rotation * rail.origin}, rotation, position);
         if (!table_.lookup(pose.y, pose.yaw, out.contact[k]))
             throw Error("at station " + std::to_string(out.placement.s) + " m the wheelset is " +
                         mm(pose.y) + " off the " + toString(side) +
@@ -125,11 +133,12 @@ void WheelsetTrackContact::solve(const WheelsetTrackGeometry& g, const Eigen::Ve
     loads = WheelsetLoads{};
     for (Side side : {Side::Left, Side::Right}) {
         const int k = static_cast<int>(side);
-        // Creepages are of the wheel relative to the rail material, in track axes.
-        WheelsetMotion motion{toGround.transpose() * velocity, toGround.transpose() * angularVelocity};
+        // Creepages are of the wheel relative to the rail material, in the rail frame's axes.
+        const Eigen::Matrix3d toRail = (toGround * g.railAxes[k]).transpose();
+        WheelsetMotion motion{toRail * velocity, toRail * angularVelocity};
         if (railMotion) {
-            motion.velocity -= toGround.transpose() * (*railMotion)[k].velocity;
-            motion.angularVelocity -= toGround.transpose() * (*railMotion)[k].angularVelocity;
+            motion.velocity -= toRail * (*railMotion)[k].velocity;
+            motion.angularVelocity -= toRail * (*railMotion)[k].angularVelocity;
         }
         const int first = patches.count;
         contact_.solveSide(side, g.contact[k], g.railPose[k], motion, track_->rails.frictionOf(side),
@@ -139,9 +148,11 @@ void WheelsetTrackContact::solve(const WheelsetTrackGeometry& g, const Eigen::Ve
         for (int i = first; i < patches.count; ++i) {
             const ContactPatch& patch = patches.patches[i];
             const PatchLoad l = patchLoad(patch, g.railPose[k]);
-            trackForce += l.force;
-            loads.wheel[k].force += toGround * l.force;
-            loads.wheel[k].moment += toGround * (l.moment + l.point.cross(l.force));
+            const Eigen::Matrix3d& axes = g.railAxes[k];  // rail frame → track frame
+            const Eigen::Vector3d force = axes * l.force;
+            trackForce += force;
+            loads.wheel[k].force += toGround * force;
+            loads.wheel[k].moment += toGround * (axes * (l.moment + l.point.cross(l.force)));
             f.creepLongitudinal += patch.forceX;
             f.creepLateral += patch.forceEta;
             f.spinMoment += patch.spinMoment;

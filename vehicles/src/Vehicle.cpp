@@ -235,10 +235,9 @@ SimTK::State Vehicle::initialState() const {
             // Onto its rails as the irregularities displace them: set on the design track, a
             // wheel over a raised rail would start metres of force deep into it (MN, not kN).
             const double s = start_ + b.position[0];
-            const RailDeviation l = track_->irregularities.rail(Side::Left, s), r = track_->irregularities.rail(Side::Right, s);
-            const double spacing = description_.wheelset.backToBack + 2.0 * 0.070;  // tread datum points
+            const RailDeviation l = track_->railDeviation(Side::Left, s), r = track_->railDeviation(Side::Right, s);
             x += R * Eigen::Vector3d(0.0, 0.5 * (l.lateral + r.lateral), 0.5 * (l.vertical + r.vertical));
-            R = R * Eigen::AngleAxisd((l.vertical - r.vertical) / spacing, Eigen::Vector3d::UnitX()).toRotationMatrix();
+            R = R * Eigen::AngleAxisd(track_->railRoll(s), Eigen::Vector3d::UnitX()).toRotationMatrix();
         }
         b.body.setQToFitTransform(state, SimTK::Transform(toSimTK(R), toSimTK(x)));
         Eigen::Vector3d w(0.0, 0.0, speed_ * p.curvature);

@@ -64,6 +64,12 @@ struct Track {
         d.lateral += side == Side::Left ? widening : -widening;
         return d;
     }
+
+    /// The rails' roll as a pair at s from the cross-level [rad], positive with the left rail
+    /// higher (as cant, over the same base).
+    double railRoll(double s) const {
+        return irregularities.at(IrregularityChannel::CrossLevel, s) / cantBase(rails.gauge);
+    }
 };
 
 }  // namespace railwear

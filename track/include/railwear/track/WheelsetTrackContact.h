@@ -57,6 +57,9 @@ WheelsetPose poseRelativeTo(const Frame& frame, const Eigen::Matrix3d& rotation,
 struct WheelsetTrackGeometry {
     TrackPlacement placement;
     std::array<WheelsetPose, 2> railPose;       ///< pose relative to the rail of each side
+    /// Axes of each side's rail frame in the track frame, rolled by the cross-level; the
+    /// patches' loads are in these axes.
+    std::array<Eigen::Matrix3d, 2> railAxes{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
     std::array<WheelsetContact, 2> contact;     ///< contact[k].side(k) holds side k's points
 };
 
