@@ -65,7 +65,6 @@ struct Evolution {
     std::unique_ptr<WearModel> model;
     std::vector<Experiment> experiments;
     std::vector<Profile> reference, current;  // left, right rail
-    std::vector<Profile> lastSaved;           // as last saved (the wear depth's previous step)
     std::string log;
     std::uintmax_t csvBytes = 0, logBytes = 0;
     double scale = 0.0;                       // c_scale (16.18)
@@ -76,7 +75,7 @@ struct Evolution {
         const double length = p.wear.sectionEnd + 50.0;  // room for the vehicle beyond S_e
         const auto base = detail::makeTrack(p.track, length, p.file);
         reference = {base->rails.left, base->rails.right};
-        current = lastSaved = reference;
+        current = reference;
         double meanMass = 0.0;
         for (std::size_t i = 0; i < p.families.size(); ++i)
             for (const RailWearExperiment& e : railWearExperiments(p, i)) {
@@ -91,6 +90,11 @@ struct Evolution {
                 std::snprintf(name, sizeof name, "%s experiment %zu", f.name.c_str(), experiments.size() + 1);
                 if (p.wear.sectionBegin < halfWheelsetSpread(v) + 5.0)
                     throw Error("the wear section must start at least half the vehicle and 5 m in", p.file, 0, "section-start");
+                const RailWearOutputs& o = p.outputs;
+                if ((o.rcfRails[0] || o.rcfRails[1]) &&
+                    (p.wear.sectionEnd - p.wear.sectionBegin) / o.rcfSections < *s.speed * kSampleInterval)
+                    throw Error("the RCF rail sections lie closer than the " + f.name + " runs between two samples of " +
+                                "its patches: fewer sections", p.file, 0, "sections");
                 const double mass = vehicleMass(v);
                 std::string alternatives;
                 for (const std::string& l : e.labels) alternatives += (alternatives.empty() ? "" : " | ") + l;
@@ -152,7 +156,7 @@ struct Evolution {
             for (int m = 0; m < 2; ++m) rcf[m] += rows[m];
         }
         for (int m = 0; m < 2; ++m) {
-            if (!project.outputs.rcfRails[m] || !saves(it)) continue;
+            if (rcf[m].empty()) continue;  // not recorded on this rail (or not this iteration)
             const fs::path dir = out / "rcf" / iterationName(it);
             fs::create_directories(dir);
             writeFileAtomically((dir / (experimentSlug(n) + "-" + detail::sideName(m) + ".csv")).string(),
@@ -183,7 +187,8 @@ struct Evolution {
         return deepest;
     }
 
-    void record(int iteration) {
+    // The saved iteration's files; `before`: the rails before it (for the wear depth).
+    void record(int iteration, const std::vector<Profile>& before) {
         const fs::path out(options.out);
         fs::create_directories(detail::railProfileFile(out, iteration, 0).parent_path());
         std::string rows;
@@ -198,19 +203,18 @@ struct Evolution {
         }
         detail::append(out / kRailParametersFile, rows);
         csvBytes += rows.size();
-        if (project.outputs.wearDepth && iteration > 0) writeDepth(iteration);
-        lastSaved = current;
+        if (project.outputs.wearDepth && iteration > 0) writeDepth(iteration, before);
         detail::append(out / "run.log", log);
         logBytes += log.size();
         log.clear();
     }
 
-    // wear-depth/iteration-NNNNNN.csv: the depth since the last saved iteration and in total.
-    void writeDepth(int iteration) const {
+    // wear-depth/iteration-NNNNNN.csv: the depth of the iteration and in total.
+    void writeDepth(int iteration, const std::vector<Profile>& before) const {
         const fs::path file = detail::railDepthFile(options.out, iteration);
         fs::create_directories(file.parent_path());
         std::string text = "rail,arc_mm,iteration_depth_mm,total_depth_mm\n";
-        for (int m = 0; m < 2; ++m) text += detail::depthRows(detail::sideName(m), reference[m], lastSaved[m], current[m]);
+        for (int m = 0; m < 2; ++m) text += detail::depthRows(detail::sideName(m), reference[m], before[m], current[m]);
         writeFileAtomically(file.string(), text);
     }
 
@@ -246,7 +250,7 @@ struct Evolution {
                         "continue with the settings it was started with", path);
         f >> iteration >> csvBytes >> logBytes;
         if (!f || iteration < 0 || iteration > project.wear.iterations) throw Error("the state file is damaged (position)", path);
-        current = lastSaved = detail::readProfilesExact(f, reference);
+        current = detail::readProfilesExact(f, reference);
         detail::cutBack(out / kRailParametersFile, csvBytes);
         detail::cutBack(out / "run.log", logBytes);
         return iteration;
@@ -295,7 +299,7 @@ RailWearResult runRailWear(const RailWearProject& project, const EvolutionOption
         std::snprintf(b, sizeof b, "%zu numerical experiments per iteration; c_scale = %.6g (M_it %.4g t over the mean vehicle)\n",
                       e.experiments.size(), e.scale, project.wear.tonnage * 1e-3);
         e.log += b;
-        e.record(0);
+        e.record(0, e.current);
         e.saveState(0);
     }
     RailWearResult result;
@@ -305,13 +309,14 @@ RailWearResult runRailWear(const RailWearProject& project, const EvolutionOption
         const auto t0 = std::chrono::steady_clock::now();
         const auto h = e.runIteration(it + 1);
         const auto t1 = std::chrono::steady_clock::now();
+        const std::vector<Profile> before = e.current;
         const double depth = e.update(h, it + 1);
         char b[160];
         std::snprintf(b, sizeof b, "iteration %d: largest depth %.4f mm; runs %.2f s\n", it + 1, 1e3 * depth,
                       std::chrono::duration<double>(t1 - t0).count());
         e.log += b;
         if (e.saves(it + 1)) {
-            e.record(it + 1);
+            e.record(it + 1, before);
             e.saveState(it + 1);
         }
         e.progress(it + 1);

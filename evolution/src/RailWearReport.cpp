@@ -1,9 +1,9 @@
 #include "railwear/evolution/RailWearReport.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <set>
 
 #include "ReportPage.h"

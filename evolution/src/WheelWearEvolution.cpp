@@ -59,6 +59,8 @@ struct Evolution {
     std::vector<VehicleDescription> vehicles;     // per configuration: with its identifiers
     std::vector<std::shared_ptr<Track>> tracks;   // per configuration
     std::vector<Profile> reference, current;      // per wheel: wheelset k, side m at 2k + m
+    std::vector<Profile> tabled;                  // per wheel: what the contact tables were built of
+    double drift = 0.0;                           // Σ of the steps' largest depths since [m]
     std::vector<double> radiusAtZero;             // per wheel
     std::vector<double> halfLength;               // per configuration: of the vehicle
     int wheelsets = 4;
@@ -85,7 +87,7 @@ struct Evolution {
                 reference.push_back(*pr);
                 radiusAtZero.push_back(mountWheel(*pr, dims).radiusAtZero);
             }
-        current = reference;
+        current = tabled = reference;
         if (p.wear.symmetricWheels && left.length() != right.length())
             throw Error("symmetrical wear of the wheels of a wheelset needs the same profile on both wheels", p.file);
         for (const WearConfiguration& c : p.configurations) {
@@ -132,9 +134,9 @@ struct Evolution {
             // Mounted as new, whatever the current wear: a worn profile keeps the new one's mounting.
             contacts[i][k] = std::make_shared<WheelsetTrackContact>(tracks[i], reference[2 * k], reference[2 * k + 1],
                                                                      dims, project.contact);
-            if (current[2 * k].points() != reference[2 * k].points() ||
-                current[2 * k + 1].points() != reference[2 * k + 1].points())
-                contacts[i][k]->setWheelProfiles(current[2 * k], current[2 * k + 1]);
+            if (tabled[2 * k].points() != reference[2 * k].points() ||
+                tabled[2 * k + 1].points() != reference[2 * k + 1].points())
+                contacts[i][k]->setWheelProfiles(tabled[2 * k], tabled[2 * k + 1]);
         });
         for (auto& c : contacts)
             for (int k = 0; k < wheelsets; ++k) c[k] = c[tableOwner(k)];
@@ -238,9 +240,10 @@ struct Evolution {
         b = sum;
     }
 
-    // Eq. 16.16–16.17 for every wheel, then the tasks go on with the new profiles unless the
-    // iteration ends; returns the largest depth.
-    double update(const std::vector<WearHistogram>& h, int step, bool goOn) {
+    // Eq. 16.16–16.17 for every wheel; the contact tables follow once the profiles have moved by
+    // more than the tolerance since they were built. Returns the largest depth and whether the
+    // tables were rebuilt.
+    std::pair<double, bool> update(const std::vector<WearHistogram>& h, int step) {
         ProfileWearOptions o;
         o.degeneration = project.wear.interruptOnDegeneration ? DegenerationPolicy::Stop : DegenerationPolicy::RollBack;
         std::vector<std::string> depthRows;
@@ -256,13 +259,16 @@ struct Evolution {
             next[w].setName(reference[w].name());
         }
         current = std::move(next);
+        drift += deepest;
+        if (drift <= project.wear.tableTolerance) return {deepest, false};
+        tabled = current;
+        drift = 0.0;
         const auto jobs = ownTables();
         tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t n) {
             const auto [i, k] = jobs[n];
-            contacts[i][k]->setWheelProfiles(current[2 * k], current[2 * k + 1]);
+            contacts[i][k]->setWheelProfiles(tabled[2 * k], tabled[2 * k + 1]);
         });
-        if (goOn) restartTasks();
-        return deepest;
+        return {deepest, true};
     }
 
     std::vector<WheelControlParameters> parameters() const {
@@ -371,9 +377,10 @@ struct Evolution {
 
     void saveState(int iteration, int step, int global) const {
         std::ostringstream out;
-        out << "railwear-wheel-wear-state 2\n" << settings() << "\n";
-        out << iteration << " " << step << " " << global << " " << csvBytes << " " << logBytes << "\n";
+        out << "railwear-wheel-wear-state 3\n" << settings() << "\n";
+        out << iteration << " " << step << " " << global << " " << csvBytes << " " << logBytes << detail::exact(drift) << "\n";
         detail::writeProfilesExact(out, current);
+        detail::writeProfilesExact(out, tabled);
         out << "tasks " << boundary.size() << "\n";
         for (const std::string& b : boundary) out << b;
         writeFileAtomically((fs::path(options.out) / kStateFile).string(), out.str());
@@ -389,7 +396,7 @@ struct Evolution {
         std::string magic, saved;
         int version = 0;
         f >> magic >> version;
-        if (magic != "railwear-wheel-wear-state" || version != 2) throw Error("not a RailWear state file (version 2)", path);
+        if (magic != "railwear-wheel-wear-state" || version != 3) throw Error("not a RailWear state file (version 3)", path);
         f.get();
         std::getline(f, saved);
         if (saved != settings())
@@ -397,12 +404,14 @@ struct Evolution {
                         "continue with the settings it was started with", path);
         std::array<int, 3> at{};
         f >> at[0] >> at[1] >> at[2] >> csvBytes >> logBytes;
+        drift = detail::readExact(f, "the state's table drift");
         if (!f || at[1] < 0 || at[1] >= project.wear.steps || at[0] < 0 || at[0] > project.wear.iterations)
             throw Error("the state file is damaged (position)", path);
         std::stringstream rest;
         rest << f.rdbuf();
         std::istringstream in(rest.str());
         current = detail::readProfilesExact(in, reference);
+        tabled = detail::readProfilesExact(in, reference);
         std::string word, line;
         std::size_t count = 0;
         in >> word >> count;
@@ -470,17 +479,22 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
             e.writeRcf(global + 1);
             const auto t1 = std::chrono::steady_clock::now();
             const std::vector<Profile> before = e.current;
-            const double depth = e.update(e.combine(), global + 1, k + 1 < project.wear.steps);
-            const auto t2 = std::chrono::steady_clock::now();
+            const auto [depth, rebuilt] = e.update(e.combine(), global + 1);
             ++global;
             const auto p = e.parameters();
-            char b[160];
-            std::snprintf(b, sizeof b, "step %d (iteration %d, wear step %d): largest depth %.4f mm; runs %.2f s, update %.2f s\n",
-                          global, it + 1, k + 1, 1e3 * depth, seconds(t1 - t0), seconds(t2 - t1));
-            e.log += b;
             const bool last = global == total;
             const auto stop = e.finished(p);
-            if (global % project.saveEvery == 0 || last || stop) {
+            const bool saving = global % project.saveEvery == 0 || last || stop;
+            // The runs go on rebuilt from their states on new tables, and where a state is saved:
+            // a run continued from it then takes the very same steps.
+            if (k + 1 < project.wear.steps && (rebuilt || saving)) e.restartTasks();
+            else e.forEachTask([&](std::size_t n) { e.tasks[n]->clearWear(); });  // the next step's wear afresh
+            const auto t2 = std::chrono::steady_clock::now();
+            char b[192];
+            std::snprintf(b, sizeof b, "step %d (iteration %d, wear step %d): largest depth %.4f mm; runs %.2f s, update %.2f s%s\n",
+                          global, it + 1, k + 1, 1e3 * depth, seconds(t1 - t0), seconds(t2 - t1), rebuilt ? " (tables)" : "");
+            e.log += b;
+            if (saving) {
                 e.record(global, p);
                 if (project.saveWearDepth) e.writeDepth(global, before);
                 e.saveState(k + 1 == project.wear.steps ? it + 1 : it, (k + 1) % project.wear.steps, global);

@@ -43,7 +43,7 @@ WearConfiguration configuration(const XmlElement& e, const std::string& file) {
 
 WearSettings wear(const XmlElement& e, const WearSettings& base) {
     e.allowAttributes({"iterations", "steps", "mileage", "interval", "symmetric-wheelsets", "symmetric-wheels",
-                       "interrupt-on-degeneration", "model"});
+                       "interrupt-on-degeneration", "table-tolerance", "model"});
     e.allowChildren({"parameter"});
     WearSettings w = base;
     w.iterations = e.integer("iterations", w.iterations, 1, 1000);
@@ -53,6 +53,7 @@ WearSettings wear(const XmlElement& e, const WearSettings& base) {
     w.symmetricWheelsets = e.flag("symmetric-wheelsets", w.symmetricWheelsets);
     w.symmetricWheels = e.flag("symmetric-wheels", w.symmetricWheels);
     w.interruptOnDegeneration = e.flag("interrupt-on-degeneration", w.interruptOnDegeneration);
+    w.tableTolerance = e.quantity("table-tolerance", D::Length, w.tableTolerance, 0.0, 1e-3);
     w.model = e.text("model", w.model);
     for (const auto& [name, value] : detail::readWearParameters(e)) w.parameters[name] = value;
     return w;
@@ -94,7 +95,7 @@ WheelWearProject readWheelWearProject(const std::string& path) {
         root.fail("the configuration weights must add up to 1 (they add up to " + std::to_string(total) + ")");
     if (const auto w = root.child("wear")) p.wear = wear(*w, p.wear);
     if (const auto q = root.child("quick")) {
-        std::set<std::string> allowed{"iterations", "steps", "mileage", "wear-length"};
+        std::set<std::string> allowed{"iterations", "steps", "mileage", "wear-length", "save-every"};
         q->allowAttributes(allowed);
         // The quick setting takes the project's wear settings and replaces what it names.
         WearSettings quick = p.wear;
@@ -103,6 +104,7 @@ WheelWearProject readWheelWearProject(const std::string& path) {
         quick.mileage = q->quantity("mileage", D::Length, quick.mileage, 1.0, 1e8);
         p.quick = quick;
         if (q->text("wear-length")) p.quickWearLength = q->quantity("wear-length", D::Length, 0.0, 1.0, 1e5);
+        if (q->text("save-every")) p.quickSaveEvery = q->integer("save-every", 1, 1, 1000000);
     }
     if (const auto c = root.child("contact")) p.contact = detail::readContact(*c);
     else p.contact = RunSettings::defaultContact();
@@ -133,6 +135,7 @@ WheelWearProject readWheelWearProject(const std::string& path) {
 WheelWearProject quickProject(const WheelWearProject& project) {
     WheelWearProject q = project;
     if (project.quick) q.wear = *project.quick;
+    if (project.quickSaveEvery) q.saveEvery = *project.quickSaveEvery;
     if (project.quickWearLength)
         for (WearConfiguration& c : q.configurations) c.length = std::min(c.length, c.wearStart + *project.quickWearLength);
     return q;

@@ -38,11 +38,12 @@
     <speed value="50 km/h" weight="1"/>
   </configuration>
   <wear iterations="10" steps="2000" mileage="10 km" interval="1 mm" symmetric-wheelsets="true"
-        symmetric-wheels="true" interrupt-on-degeneration="false" model="archard">
+        symmetric-wheels="true" interrupt-on-degeneration="false" table-tolerance="0.005 mm" model="archard">
     <parameter name="k-V" value="1.83e-13"/>
   </wear>
-  <quick iterations="1" steps="6" mileage="500 km" wear-length="40 m"/>
+  <quick iterations="1" steps="6" mileage="500 km" wear-length="40 m" save-every="1"/>
   <finish parameter="Sd" below="25 mm"/>
   <finish parameter="qR" below="6.5 mm"/>
-  <results save-every="1" wear-depth="true"/>
+  <!-- Full setting: results every 100 steps (1000 km); the quick setting saves every step. -->
+  <results save-every="100" wear-depth="true"/>
 </railwear-wheel-wear>

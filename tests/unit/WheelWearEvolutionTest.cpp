@@ -235,6 +235,40 @@ TEST_F(CurveRun, ReportDrawsProfilesWearDepthAndParameters) {
     EXPECT_GT(fs::file_size(png), 20000u);  // a blank page is a few kB
 }
 
+// With a table tolerance the contact tables follow the profiles every few steps only; the
+// wear hardly changes, runs that go on unrebuilt between saves agree, and a run stopped where the
+// tables lag its profiles and continued ends as one straight through.
+TEST(WheelWearEvolution, TablesFollowTheProfilesByTheToleranceAndContinueStillAgrees) {
+    auto text = [](double toleranceMm, int saveEvery, const std::string& finish) {
+        std::string t = projectText(true, 50, 6, 5, finish);  // about 6 µm deep per step
+        t.replace(t.find("model=\"archard\""), 0, "table-tolerance=\"" + std::to_string(toleranceMm) + " mm\" ");
+        t.replace(t.find("<results wear-depth=\"true\"/>"), 28, "<results save-every=\"" + std::to_string(saveEvery) + "\"/>");
+        return t;
+    };
+    run(writeProject("tolerance", text(0.010, 1, "")), "tolerance", 2);
+    run(writeProject("every-step", text(0.0, 1, "")), "every-step", 2);
+    run(writeProject("unrebuilt", text(0.010, 3, "")), "unrebuilt", 2);
+    const std::string log = read(scratch() / "tolerance/run.log");
+    int rebuilt = 0;
+    for (std::size_t at = log.find("(tables)"); at != std::string::npos; at = log.find("(tables)", at + 1)) ++rebuilt;
+    EXPECT_EQ(rebuilt, 3);  // at steps 2, 4 and 6
+    const auto tolerant = controlParameters("tolerance"), exact = controlParameters("every-step"),
+               unrebuilt = controlParameters("unrebuilt");
+    const double dSd = exact.at({6, 1, "left"})[6];
+    EXPECT_GT(dSd, 1e-3);  // [mm]
+    EXPECT_NEAR(tolerant.at({6, 1, "left"})[6], dSd, 0.03 * dSd);
+    EXPECT_NEAR(unrebuilt.at({6, 1, "left"})[6], tolerant.at({6, 1, "left"})[6], 0.01 * dSd);
+
+    // Stopped after step 3, its tables still of step 2, and continued.
+    const double limit = 0.5 * (tolerant.at({2, 1, "left"})[1] + tolerant.at({3, 1, "left"})[1]);
+    const std::string finish = "  <finish parameter=\"Sd\" below=\"" + std::to_string(limit) + " mm\"/>\n";
+    EXPECT_EQ(run(writeProject("tolerance-stop", text(0.010, 1, finish)), "tolerance-c", 1).steps, 3);
+    EXPECT_EQ(run(writeProject("tolerance", text(0.010, 1, "")), "tolerance-c", 2, true).steps, 6);
+    EXPECT_EQ(read(scratch() / "tolerance/control-parameters.csv"), read(scratch() / "tolerance-c/control-parameters.csv"));
+    EXPECT_EQ(read(scratch() / "tolerance/profiles/step-000006/ws1-left.prf"),
+              read(scratch() / "tolerance-c/profiles/step-000006/ws1-left.prf"));
+}
+
 TEST(WheelWearEvolution, RcfDataSetsRecordPressureAndTractionPerRevolution) {
     const std::string rcf = "  <results wear-depth=\"true\" records-per-revolution=\"4\"><rcf wheelset=\"1\" side=\"left\"/></results>\n";
     std::string text = projectText(false, 60, 1, 10);

@@ -232,12 +232,15 @@ SimTK::State Vehicle::initialState() const {
         Eigen::Matrix3d R = p.rotation();
         Eigen::Vector3d x = p.origin() + R * Eigen::Vector3d(0.0, b.position[1], b.position[2]);
         if (b.wheelset) {
-            // Onto its rails as the irregularities displace them: set on the design track, a
-            // wheel over a raised rail would start metres of force deep into it (MN, not kN).
+            // Onto its rails as the irregularities displace them (shifted, and rolled about the
+            // track centre as WheelsetTrackContact rolls them): set on the design track, a wheel
+            // over a raised rail would start deep in it (MN, not kN).
             const double s = start_ + b.position[0];
             const RailDeviation l = track_->railDeviation(Side::Left, s), r = track_->railDeviation(Side::Right, s);
-            x += R * Eigen::Vector3d(0.0, 0.5 * (l.lateral + r.lateral), 0.5 * (l.vertical + r.vertical));
-            R = R * Eigen::AngleAxisd(track_->railRoll(s), Eigen::Vector3d::UnitX()).toRotationMatrix();
+            const Eigen::Matrix3d roll = Eigen::AngleAxisd(track_->railRoll(s), Eigen::Vector3d::UnitX()).toRotationMatrix();
+            const Eigen::Vector3d shift(0.0, 0.5 * (l.lateral + r.lateral), 0.5 * (l.vertical + r.vertical));
+            x = p.origin() + R * (shift + roll * Eigen::Vector3d(0.0, b.position[1], b.position[2]));
+            R = R * roll;
         }
         b.body.setQToFitTransform(state, SimTK::Transform(toSimTK(R), toSimTK(x)));
         Eigen::Vector3d w(0.0, 0.0, speed_ * p.curvature);

@@ -5,6 +5,10 @@
 namespace railwear {
 namespace {
 
+// Deeper than any wheel or rail is worn in service: a crossing this far is another part of
+// the profile [m].
+constexpr double kFarthest = 15e-3;
+
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Arc of the worn profile's point on the line through p along n, by Newton's method on
@@ -35,8 +39,10 @@ std::vector<DepthSample> wearDepth(const Profile& reference, const Profile& worn
         auto u = onNormal(worn, p, n, out.empty() ? s * stretch : guess + spacing * stretch);
         if (!u) u = onNormal(worn, p, n, s * stretch);
         if (!u) continue;
+        const double depth = (p - worn.position(*u)).dot(n);
+        if (std::abs(depth) > kFarthest) continue;  // another crossing of the normal line
         guess = *u;
-        out.push_back({s, (p - worn.position(*u)).dot(n)});
+        out.push_back({s, depth});
     }
     return out;
 }

@@ -15,7 +15,7 @@
 /// - experiments.csv: the numerical experiments (number, family, weight α_i·β_ij, speed, mass,
 ///   alternatives), written at the start;
 /// - wear-depth/iteration-NNNNNN.csv when asked: `rail,arc_mm,iteration_depth_mm,total_depth_mm`
-///   along the new profile's normal, since the last saved iteration and in total;
+///   along the new profile's normal, of the iteration and in total;
 /// - rcf/iteration-NNNNNN/experiment-NNN-{left,right}.csv, the rails' RCF data sets when asked:
 ///   the patches under every wheelset as it passes each rail section (RcfRecorder.h's columns);
 /// - variables/iteration-NNNNNN/experiment-NNN.csv, the list of variables every

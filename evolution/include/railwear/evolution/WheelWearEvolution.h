@@ -6,7 +6,9 @@
 /// WearRecorders book the wear of every wheel; then the tasks meet, their wear is scaled to the
 /// step's mileage (16.11), averaged for the symmetries (16.13, 16.14), summed with the weights
 /// (16.15), smoothed, turned into depth (16.16) and applied to the shared wheel profiles
-/// (16.17); the runs continue from their states with the new profiles. Each iteration restarts
+/// (16.17); the runs continue from their states with the new profiles — the contact tables
+/// rebuilt for them at every step, or once the profiles have moved by more than the project's
+/// table tolerance since the tables were last built. Each iteration restarts
 /// the runs from the start of each configuration with the latest profiles. Everything that is
 /// combined is combined in a fixed order, so results do not depend on the number of threads.
 ///

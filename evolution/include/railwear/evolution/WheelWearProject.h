@@ -49,6 +49,10 @@ struct WearSettings {
     bool symmetricWheelsets = false;
     bool symmetricWheels = false;
     bool interruptOnDegeneration = false;
+    /// The contact tables (and the runs on them) are rebuilt once the profiles have moved by more
+    /// than this since they were last built — the sum of the steps' largest depths [m]; 0 (the
+    /// manual's scheme): at every step.
+    double tableTolerance = 0.0;
     std::string model = "archard";
     WearParameters parameters;
 };
@@ -68,6 +72,7 @@ struct WheelWearProject {
     /// The quick setting (the README's default run): wear settings and wear-section length.
     std::optional<WearSettings> quick;
     std::optional<double> quickWearLength;
+    std::optional<int> quickSaveEvery;  ///< its steps between saved results
     ContactModel contact;
     std::vector<FinishCondition> finish;
     std::optional<std::string> resultsDirectory;  ///< "Directory for saving results"; --out overrides

@@ -70,8 +70,9 @@ struct SpatialLoad {
 };
 
 /// The usual wheel-rail force quantities of one wheel, from the rail onto the wheel in the side
-/// frame (y to the field side): Q the vertical wheel load, Y the lateral force that the wheel
-/// puts on the rail, positive towards the field side (flange contact), and the creep forces.
+/// frame (y to the field side) of the design track (not rolled by the cross-level): Q the
+/// vertical wheel load, Y the lateral force that the wheel puts on the rail, positive towards
+/// the field side (flange contact), and the creep forces (in the patches' own axes).
 struct WheelForces {
     double Q = 0.0, Y = 0.0;         ///< [N]
     double creepLongitudinal = 0.0;  ///< Σ F_x of the patches [N]

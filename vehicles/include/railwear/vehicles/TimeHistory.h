@@ -29,7 +29,8 @@ public:
     /// The rows so far (with the header); starts afresh with the header only.
     std::string take();
 
-    double maxYQ() const { return maxYQ_; }            ///< over all wheels and samples
+    /// Over all wheels and every sample since construction (take() does not reset them).
+    double maxYQ() const { return maxYQ_; }
     double maxLateral() const { return maxLateral_; }  ///< largest |y| of any wheelset [m]
 
 private:

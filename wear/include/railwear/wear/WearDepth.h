@@ -19,8 +19,9 @@ struct DepthSample {
 };
 
 /// The depth every `spacing` of the reference's arc, from its first point to its last. Points
-/// where the worn profile does not cross the normal line near the reference are left out (the
-/// worn profile ends before it, or the wear there is comparable to the radius of curvature).
+/// where the worn profile does not cross the normal line within 15 mm of the reference are left
+/// out (the worn profile ends before it, or the wear there is comparable to the radius of
+/// curvature).
 std::vector<DepthSample> wearDepth(const Profile& reference, const Profile& worn, double spacing = 0.5e-3);
 
 }  // namespace railwear
