@@ -44,9 +44,7 @@ TrackDescription readTrackDescription(const XmlElement& e, const std::string& pr
         const double head = t->number("friction", 0.3, 0.0, 1.0);
         const double side = t->number("friction-gauge-side", head, 0.0, 1.0);
         for (RailFriction& f : d.friction) f.head = head, f.gaugeSide = side;
-        const std::string model = t->text("model", "rigid");
-        if (model == "inertial") d.trackModel = TrackModel::InertialRails;
-        else if (model != "rigid") t->fail("expected rigid or inertial", "model");
+        d.trackModel = readTrackModel(*t, "model");
     }
     for (const XmlElement& k : e.children("curve")) d.curves.push_back(curve(k));
     if (const auto irr = e.child("irregularities")) {
@@ -85,6 +83,12 @@ WearParameters readWearParameters(const XmlElement& e) {
         out[p.requiredText("name")] = p.requiredNumber("value");
     }
     return out;
+}
+
+TrackModel readTrackModel(const XmlElement& e, const char* attribute) {
+    const std::string model = e.text(attribute, "rigid");
+    if (model != "rigid" && model != "inertial") e.fail("expected rigid or inertial", attribute);
+    return model == "inertial" ? TrackModel::InertialRails : TrackModel::RigidRails;
 }
 
 std::array<bool, 2> readSides(const XmlElement& e, const char* attribute) {

@@ -22,6 +22,9 @@ TrackDescription readTrackDescription(const io::XmlElement& e, const std::string
 /// <contact>; its defaults are the reference manual's sample values (16.1.2.2).
 ContactModel readContact(const io::XmlElement& e);
 
+/// A track model attribute: rigid (the fallback) or inertial.
+TrackModel readTrackModel(const io::XmlElement& e, const char* attribute);
+
 /// A `side` attribute: left, right or both (the fallback) as {left, right}.
 std::array<bool, 2> readSides(const io::XmlElement& e, const char* attribute);
 

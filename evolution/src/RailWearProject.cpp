@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "ProjectXml.h"
 #include "railwear/contact/Error.h"
@@ -64,9 +65,9 @@ VehicleFamily family(const XmlElement& e, const std::string& file) {
     return f;
 }
 
-RailWearSettings wear(const XmlElement& e, const RailWearSettings& base) {
-    e.allowAttributes({"iterations", "tonnage", "interval", "section-start", "section-end",
-                       "interrupt-on-degeneration", "model"});
+RailWearSettings wear(const XmlElement& e, const RailWearSettings& base, std::set<std::string> allowed = {}) {
+    allowed.insert({"iterations", "tonnage", "interval", "section-start", "section-end", "interrupt-on-degeneration", "model"});
+    e.allowAttributes(allowed);
     e.allowChildren({"parameter"});
     RailWearSettings w = base;
     w.iterations = e.integer("iterations", w.iterations, 1, 100000);
@@ -153,7 +154,11 @@ RailWearProject readRailWearProject(const std::string& path) {
     p.track = detail::readTrackDescription(root, path);
     p.contact = root.child("contact") ? detail::readContact(*root.child("contact")) : RunSettings::defaultContact();
     if (const auto w = root.child("wear")) p.wear = wear(*w, p.wear);
-    if (const auto q = root.child("quick")) p.quick = wear(*q, p.wear);
+    if (const auto q = root.child("quick")) {
+        p.quick = wear(*q, p.wear, {"track-model", "damping-ratio"});
+        if (q->text("track-model")) p.quickTrackModel = detail::readTrackModel(*q, "track-model");
+        if (q->text("damping-ratio")) p.quickDampingRatio = q->quantity("damping-ratio", D::Time, 0.0, 0.0, 0.1);
+    }
     if (const auto r = root.child("results")) p.outputs = outputs(*r);
     if (const auto t = root.child("threads")) {
         t->allowAttributes({"value"});
@@ -168,6 +173,8 @@ RailWearProject readRailWearProject(const std::string& path) {
 RailWearProject quickProject(const RailWearProject& project) {
     RailWearProject q = project;
     if (project.quick) q.wear = *project.quick;
+    if (project.quickTrackModel) q.track.trackModel = *project.quickTrackModel;
+    if (project.quickDampingRatio) q.contact.kikPiotrowski.dampingRatio = *project.quickDampingRatio;
     return q;
 }
 

@@ -8,7 +8,6 @@
 
 #include "ReportPage.h"
 #include "ResultsLayout.h"
-#include "railwear/contact/AtomicFile.h"
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
 
@@ -151,10 +150,7 @@ std::string writeRailWearReport(const std::string& resultsDir, const std::vector
         }
         html += plot.render(std::string("parameter-") + kNames[k], 640, 320);
     }
-    html += detail::kPageEnd;
-    const std::string out = (dir / "report.html").string();
-    writeFileAtomically(out, html);
-    return out;
+    return detail::writePage(dir, std::move(html));
 }
 
 }  // namespace railwear

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "railwear/contact/AtomicFile.h"
 #include "railwear/contact/Error.h"
 #include "railwear/contact/TextFile.h"
 
@@ -34,6 +35,13 @@ std::string pageStart(const std::string& title, const std::string& intro) {
            "svg{margin:4px;border:1px solid #eee;vertical-align:top}table{border-collapse:collapse;font-size:12px}"
            "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}</style></head><body>\n<h1>" +
            title + "</h1>\n" + intro;
+}
+
+std::string writePage(const std::filesystem::path& dir, std::string html) {
+    html += "</body></html>\n";
+    const std::string out = (dir / "report.html").string();
+    writeFileAtomically(out, html);
+    return out;
 }
 
 }  // namespace railwear::detail

@@ -23,6 +23,7 @@ PlotSeries outline(const Profile& profile, const std::string& name, bool dashed)
 
 /// The page up to its first heading's end: `title` as <title> and <h1>, then `intro` (HTML).
 std::string pageStart(const std::string& title, const std::string& intro);
-inline constexpr const char* kPageEnd = "</body></html>\n";
+/// Ends the page and writes it to DIR/report.html, atomically; returns that path.
+std::string writePage(const std::filesystem::path& dir, std::string html);
 
 }  // namespace railwear::detail

@@ -8,7 +8,6 @@
 #include "ReportPage.h"
 #include "ResultsLayout.h"
 #include "SvgPlot.h"
-#include "railwear/contact/AtomicFile.h"
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
 
@@ -140,10 +139,7 @@ std::string writeWheelWearReport(const std::string& resultsDir) {
         }
         html += plot.render(std::string("parameter-") + kParameterNames[k], 640, 320);
     }
-    html += detail::kPageEnd;
-    const std::string out = (dir / "report.html").string();
-    writeFileAtomically(out, html);
-    return out;
+    return detail::writePage(dir, std::move(html));
 }
 
 }  // namespace railwear

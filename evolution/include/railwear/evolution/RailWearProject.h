@@ -80,6 +80,10 @@ struct RailWearProject {
     ContactModel contact;
     RailWearSettings wear;
     std::optional<RailWearSettings> quick;  ///< the README's default run
+    /// What else the quick setting changes: the track model and the contact's damping ratio
+    /// (the manual's inertial rails and 0.01 s cost our explicit integrator 6 and over 7 times).
+    std::optional<TrackModel> quickTrackModel;
+    std::optional<double> quickDampingRatio;  ///< [s]
     RailWearOutputs outputs;
     int threads = 0;
 };
