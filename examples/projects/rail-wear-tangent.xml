@@ -9,11 +9,14 @@
        ../vehicles/freight-18-100-empty.xml (ASSUMED there);
      - worn wheel: RailWear's own 18-100 evolution after 18,000 km
        (../vehicles/profiles/gost10791-worn-18000km.prf) for the manual's 100,000 km profile;
-     - bad irregularities: the ERRI B176 high spectrum for the manual's uic_bad_1000m.tig.
-     The full setting (railwear rail-wear --full) is the manual's model: inertial rails, contact
-     damping ratio 0.01 s. The quick setting runs rigid rails with 0.001 s, because our explicit
-     integrator needs 6x and over 7x the time with the manual's (quick iteration: 61 s as it
-     is, 355 s with inertial rails, over 400 s with 0.01 s damping).
+     - bad irregularities: the ERRI B176 high spectrum for the manual's uic_bad_1000m.tig;
+     - rigid rails instead of the manual's inertial rails, and a contact damping ratio of
+       0.001 s instead of its 0.01 s: our explicit integrator needs 6x and over 7x the time
+       with them (quick iteration: 61 s as here, 355 s with inertial rails, over 400 s with
+       0.01 s damping), and the 18-100 on our inertial rails shows flange impacts of Y/Q 1.7
+       and 14 mm of lateral motion on good tangent track at 80 km/h (rigid: 0.32, 6.6 mm),
+       not yet understood. model="inertial" and damping-ratio="0.01 s" run when wanted, for
+       --full only with <quick track-model="rigid" damping-ratio="0.001 s">.
      `railwear rail-wear rail-wear-tangent.xml --dry-run` lists the 30 numerical experiments. -->
 <railwear-rail-wear name="R65 tangent rail wear (manual 16.2.2)">
   <family name="18-100" vehicle="../vehicles/freight-18-100.xml" weight="0.9">
@@ -64,18 +67,17 @@
       </alternative>
     </group>
   </family>
-  <track rail-left="R65" rail-right="R65" gauge="1520 mm" gauge-depth="13 mm" inclination="1:20" friction="0.3"
-         model="inertial"/>
+  <track rail-left="R65" rail-right="R65" gauge="1520 mm" gauge-depth="13 mm" inclination="1:20" friction="0.3"/>
   <irregularities spectrum="bad" seed="1"/>
   <contact youngs-modulus="2.1e11 Pa" poisson-ratio="0.27" strip-width="10 mm" min-strips="20" elements="20"
-           interpenetration-factor="0.55" damping-ratio="0.01 s"/>
+           interpenetration-factor="0.55" damping-ratio="0.001 s"/>
   <wear iterations="100" tonnage="1 Mt" interval="1 mm" section-start="50 m" section-end="850 m"
         interrupt-on-degeneration="true" model="archard">
     <parameter name="k-V" value="1.6e-13"/>
   </wear>
   <!-- The quick setting (the default of railwear rail-wear): one iteration of 10 Mt over the
-       first 20 m of the wear section, on rigid rails with 0.001 s of contact damping. -->
-  <quick iterations="1" tonnage="10 Mt" section-end="70 m" track-model="rigid" damping-ratio="0.001 s"/>
+       first 20 m of the wear section. -->
+  <quick iterations="1" tonnage="10 Mt" section-end="70 m"/>
   <!-- Profiles, W1-W4 and wear depth every iteration; the list of variables (time histories of
        every experiment, about 1.5 MB each over 800 m) every 25 iterations and at the last. The
        manual's RCF data sets of 100 rail sections would add 12-24 MB per experiment and rail per

@@ -109,13 +109,23 @@ TEST(RailWearProject, TheSampleHas30ExperimentsWhoseWeightsAddUpToOne) {
     // Loaded, 40 km/h, low friction, new wheel: 0.9 · 0.5 · 0.3 · 0.5 · 0.2.
     EXPECT_NEAR(p.families[0].weight * wagon.front().weight, 0.0135, 1e-12);
     EXPECT_NE(describeAlternatives(p).find("30 numerical experiments"), std::string::npos);
-    // --full is the manual's model; the quick setting runs rigid rails with less damping.
+    EXPECT_DOUBLE_EQ(quickProject(p).wear.sectionEnd, 70.0);
+}
+
+TEST(RailWearProject, TheQuickSettingMayRunAnotherTrackModelAndDamping) {
+    std::string text = "<railwear-rail-wear><family vehicle=\"" + std::string(RAILWEAR_SOURCE_DIR) +
+                       "/examples/vehicles/railcar-ac4.xml\"><group name=\"Speed\"><alternative>"
+                       "<set identifier=\"speed\" value=\"40 km/h\"/></alternative></group></family>\n"
+                       "<track rail-left=\"R65\" rail-right=\"R65\" model=\"inertial\"/><contact damping-ratio=\"0.01 s\"/>\n"
+                       "<quick iterations=\"1\" track-model=\"rigid\" damping-ratio=\"0.001 s\"/></railwear-rail-wear>\n";
+    const fs::path path = scratch() / "quick-model.xml";
+    std::ofstream(path) << text;
+    const RailWearProject p = readRailWearProject(path.string());
     EXPECT_EQ(p.track.trackModel, TrackModel::InertialRails);
     EXPECT_DOUBLE_EQ(p.contact.kikPiotrowski.dampingRatio, 0.01);
     const RailWearProject quick = quickProject(p);
     EXPECT_EQ(quick.track.trackModel, TrackModel::RigidRails);
     EXPECT_DOUBLE_EQ(quick.contact.kikPiotrowski.dampingRatio, 0.001);
-    EXPECT_DOUBLE_EQ(quick.wear.sectionEnd, 70.0);
 }
 
 TEST(RailWearProject, AnUndeclaredIdentifierIsAnErrorWithItsLine) {
