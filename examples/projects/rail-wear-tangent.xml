@@ -14,8 +14,9 @@
        0.001 s instead of its 0.01 s: our explicit integrator needs 6x and over 7x the time
        with them (quick iteration: 61 s as here, 355 s with inertial rails, over 400 s with
        0.01 s damping), and the 18-100 on our inertial rails shows flange impacts of Y/Q 1.7
-       and 14 mm of lateral motion on good tangent track at 80 km/h (rigid: 0.32, 6.6 mm),
-       not yet understood. model="inertial" and damping-ratio="0.01 s" run when wanted, for
+       and 14 mm of lateral motion on good tangent track at 80 km/h (rigid: 0.32, 6.6 mm):
+       the contact table carries a rail's own roll only to first order (with rails that hardly
+       roll, Y/Q 0.26). model="inertial" and damping-ratio="0.01 s" run when wanted, for
        --full only with <quick track-model="rigid" damping-ratio="0.001 s">.
      `railwear rail-wear rail-wear-tangent.xml --dry-run` lists the 30 numerical experiments. -->
 <railwear-rail-wear name="R65 tangent rail wear (manual 16.2.2)">
