@@ -53,6 +53,7 @@ public:
     /// The time histories (null when not asked for).
     TimeHistory* history() const { return history_.get(); }
     double speed() const { return speed_; }
+    const std::string& name() const { return name_; }
     double start() const { return start_; }
 
     /// The integration state (time, q, u, z) as text, exactly (hexadecimal floating point).

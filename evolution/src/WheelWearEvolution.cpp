@@ -206,10 +206,17 @@ struct Evolution {
         return project.configurations[i].wearStart + halfLength[i] + k * stepLength(i);
     }
 
-    void runStep(int k) {
+    // Every run's next stretch; returns the slowest run and its wall time [s] (the step's
+    // critical path: the lock-step waits for it).
+    std::pair<std::string, double> runStep(int k) {
+        std::vector<double> wall(tasks.size());
         forEachTask([&](std::size_t n) {
+            const auto t0 = std::chrono::steady_clock::now();
             tasks[n]->advanceTo(stepStart(taskIndex[n].first, k + 1));
+            wall[n] = seconds(std::chrono::steady_clock::now() - t0);
         });
+        const std::size_t slowest = std::max_element(wall.begin(), wall.end()) - wall.begin();
+        return {tasks[slowest]->name(), wall[slowest]};
     }
 
     // Eq. 16.11, 16.13–16.15: the weighted, scaled, symmetrised histogram of every wheel.
@@ -475,7 +482,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
         }
         for (int k = (midIteration && it == firstIteration) ? firstStep : 0; k < project.wear.steps; ++k) {
             const auto t0 = std::chrono::steady_clock::now();
-            e.runStep(k);
+            const auto [slowest, slowestWall] = e.runStep(k);
             e.writeRcf(global + 1);
             const auto t1 = std::chrono::steady_clock::now();
             const std::vector<Profile> before = e.current;
@@ -490,9 +497,12 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
             if (k + 1 < project.wear.steps && (rebuilt || saving)) e.restartTasks();
             else e.forEachTask([&](std::size_t n) { e.tasks[n]->clearWear(); });  // the next step's wear afresh
             const auto t2 = std::chrono::steady_clock::now();
-            char b[192];
-            std::snprintf(b, sizeof b, "step %d (iteration %d, wear step %d): largest depth %.4f mm; runs %.2f s, update %.2f s%s\n",
-                          global, it + 1, k + 1, 1e3 * depth, seconds(t1 - t0), seconds(t2 - t1), rebuilt ? " (tables)" : "");
+            char b[320];
+            std::snprintf(b, sizeof b,
+                          "step %d (iteration %d, wear step %d): largest depth %.4f mm; runs %.2f s (slowest: %s, %.2f s), "
+                          "update %.2f s%s\n",
+                          global, it + 1, k + 1, 1e3 * depth, seconds(t1 - t0), slowest.c_str(), slowestWall,
+                          seconds(t2 - t1), rebuilt ? " (tables)" : "");
             e.log += b;
             if (saving) {
                 e.record(global, p);
