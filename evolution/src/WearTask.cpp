@@ -97,7 +97,13 @@ void WearTask::restore(const std::string& text) {
     read(in, s.updU());
     read(in, s.updZ());
     clearWear();
-    stepper_->initialize(s);
+    try {
+        stepper_->initialize(s);
+    } catch (const std::exception& e) {
+        // On new contact tables a state may no longer fit them (a wheel beyond a table's end).
+        throw Error(name_ + " cannot go on from its state at t = " + std::to_string(s.getTime()) + " s on the new profiles: " +
+                    e.what());
+    }
 }
 
 }  // namespace railwear::detail
