@@ -1,5 +1,6 @@
 #include "railwear/contact/WheelsetContactGeometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -152,7 +153,10 @@ WheelsetPose WheelsetContactGeometry::solveRigid(double y, double yaw, std::opti
         } else {
             hi = r, haveHi = true;
         }
-        double next = g.slope > 0.0 ? r - f / g.slope : r - (f < 0.0 ? -1e-3 : 1e-3);
+        // A Newton step at most kMaxStep: next to a kink the slope may be nearly zero, and a
+        // step of radians leaves the profiles (no contact at all) before a bracket is found.
+        constexpr double kMaxStep = 2e-3;
+        double next = g.slope > 0.0 ? r - std::clamp(f / g.slope, -kMaxStep, kMaxStep) : r - (f < 0.0 ? -1e-3 : 1e-3);
         // Bisect where Newton leaves the bracket or stalls on a kink.
         if (haveLo && haveHi && (!(next > lo && next < hi) || std::abs(f) > 0.5 * previous))
             next = 0.5 * (lo + hi);
