@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "railwear/contact/ContactTable.h"
+#include "railwear/contact/ProfileIO.h"
 #include "railwear/contact/StandardProfiles.h"
 
 using namespace railwear;
@@ -133,3 +134,25 @@ TEST(ContactTable, RebuildPicksUpAWornProfile) {
     EXPECT_LT(closest(a, Side::Left).geometry.rollingRadius,
               closest(n, Side::Left).geometry.rollingRadius - 0.3e-3);
 }
+
+TEST(ContactTable, AWornWheelsRowsReachTheFlangeAtYaw) {
+    // A wheel after 3000 km against the synthetic worn R65: next to the tread-flange kink the
+    // rigid search's roll slope is nearly zero. With unlimited Newton steps the roll left for
+    // radians, found no contact, and the rows at yaw 5-10 mrad ended at 8.9 mm.
+    const std::string data = std::string(RAILWEAR_SOURCE_DIR) + "/tests/data/";
+    const Profile worn = loadProfile(data + "gost10791-worn-3000km.prf", ProfileKind::Wheel);
+    const Profile rail = loadProfile(data + "r65-synthetic-worn.prf", ProfileKind::Rail);
+    const Profile fresh = standardProfile("GOST10791");
+    WheelsetContactGeometry g(fresh, fresh, rail, makeR65(), WheelsetDimensions{1.440, 0.070, 0.475},
+                              TrackGauge{1.520, 0.013, 0.05});
+    g.setWheelProfile(Side::Left, worn);
+    g.setWheelProfile(Side::Right, worn);
+    ContactTable::Options o;
+    o.lateralRange = 20e-3;
+    o.yawNodes = {0.0, 0.005, 0.010, 0.020, 0.040};
+    const ContactTable table(g, o);
+    WheelsetContact c;
+    for (double yaw : {0.0, 0.005, 0.007, 0.010})
+        for (double y = -15e-3; y <= 15e-3; y += 0.5e-3) EXPECT_TRUE(table.lookup(y, yaw, c)) << "y " << y << " yaw " << yaw;
+}
+
