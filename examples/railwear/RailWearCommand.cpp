@@ -4,6 +4,7 @@
 
 #include "CommandLine.h"
 #include "Commands.h"
+#include "EvolutionOptions.h"
 #include "railwear/contact/Error.h"
 #include "railwear/evolution/RailWearEvolution.h"
 #include "railwear/evolution/RailWearProject.h"
@@ -38,12 +39,7 @@ int runRailWear(const std::vector<std::string>& args) {
     }
     const auto out = cl.value("out");
     if (!out) throw Error("--out DIR is required");
-    EvolutionOptions o;
-    o.out = *out;
-    o.threads = static_cast<int>(cl.number("threads", 0.0));
-    o.resume = cl.flag("continue");
-    o.quiet = cl.flag("quiet");
-    const RailWearResult r = railwear::runRailWear(project, o);
+    const RailWearResult r = railwear::runRailWear(project, evolutionOptions(cl, *out));
     std::printf("%s: %d iterations, %.1f Mt in %.1f s (%s); results in %s\n", project.name.c_str(), r.iterations,
                 r.tonnage * 1e-9, r.wall, r.stopReason.c_str(), out->c_str());
     return 0;

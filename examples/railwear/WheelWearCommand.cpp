@@ -5,6 +5,7 @@
 
 #include "CommandLine.h"
 #include "Commands.h"
+#include "EvolutionOptions.h"
 #include "railwear/contact/Error.h"
 #include "railwear/evolution/WheelWearEvolution.h"
 
@@ -32,12 +33,7 @@ int runWheelWear(const std::vector<std::string>& args) {
     const auto out = cl.value("out") ? cl.value("out") : full.resultsDirectory;
     if (!out) throw Error("give --out DIR (the project names no <results directory=...>)");
     const WheelWearProject project = cl.flag("full") ? full : quickProject(full);
-    EvolutionOptions o;
-    o.out = *out;
-    o.threads = static_cast<int>(cl.number("threads", 0.0));
-    o.resume = cl.flag("continue");
-    o.quiet = cl.flag("quiet");
-    const EvolutionResult r = railwear::runWheelWear(project, o);
+    const EvolutionResult r = railwear::runWheelWear(project, evolutionOptions(cl, *out));
     std::printf("%s: %d wear steps, %.0f km in %.1f s (%s); results in %s\n", project.name.c_str(), r.steps,
                 r.mileage * 1e-3, r.wall, r.stopReason.c_str(), out->c_str());
     return 0;
