@@ -66,11 +66,12 @@ struct Evolution {
     std::vector<Experiment> experiments;
     std::vector<Profile> reference, current;  // left, right rail
     std::string log;
-    std::uintmax_t csvBytes = 0, logBytes = 0;
+    detail::AppendedFiles files;
     double scale = 0.0;                       // c_scale (16.18)
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
-    Evolution(const RailWearProject& p, const EvolutionOptions& o) : project(p), options(o) {
+    Evolution(const RailWearProject& p, const EvolutionOptions& o)
+        : project(p), options(o), files(o.out, kRailParametersFile) {
         model = makeWearModel(p.wear.model, p.wear.parameters, p.file);
         const double length = p.wear.sectionEnd + 50.0;  // room for the vehicle beyond S_e
         const auto base = detail::makeTrack(p.track, length, p.file);
@@ -201,12 +202,9 @@ struct Evolution {
                           iteration * project.wear.tonnage * 1e-9, side, 1e3 * w.W1, 1e3 * w.W2, 1e3 * w.W3, 1e3 * w.W4);
             rows += b;
         }
-        detail::append(out / kRailParametersFile, rows);
-        csvBytes += rows.size();
+        files.appendCsv(rows);
         if (project.outputs.wearDepth && iteration > 0) writeDepth(iteration, before);
-        detail::append(out / "run.log", log);
-        logBytes += log.size();
-        log.clear();
+        files.appendLog(log);
     }
 
     // wear-depth/iteration-NNNNNN.csv: the depth of the iteration and in total.
@@ -229,7 +227,9 @@ struct Evolution {
 
     void saveState(int iteration) const {
         std::ostringstream out;
-        out << "railwear-rail-wear-state 1\n" << settings() << "\n" << iteration << " " << csvBytes << " " << logBytes << "\n";
+        out << "railwear-rail-wear-state 1\n" << settings() << "\n" << iteration;
+        files.writeLengths(out);
+        out << "\n";
         detail::writeProfilesExact(out, current);
         writeFileAtomically((fs::path(options.out) / kStateFile).string(), out.str());
     }
@@ -248,20 +248,18 @@ struct Evolution {
         if (saved != settings())
             throw Error("the state was saved by a run with other settings (the quick setting and --full differ): "
                         "continue with the settings it was started with", path);
-        f >> iteration >> csvBytes >> logBytes;
+        f >> iteration;
+        files.readLengths(f);
         if (!f || iteration < 0 || iteration > project.wear.iterations) throw Error("the state file is damaged (position)", path);
         current = detail::readProfilesExact(f, reference);
-        detail::cutBack(out / kRailParametersFile, csvBytes);
-        detail::cutBack(out / "run.log", logBytes);
+        files.cutBack();
         return iteration;
     }
 
     void startFiles() {
         const fs::path out(options.out);
         fs::remove(out / kStateFile);
-        writeFileAtomically((out / kRailParametersFile).string(), kRailParametersHeader);
-        writeFileAtomically((out / "run.log").string(), "");
-        csvBytes = std::char_traits<char>::length(kRailParametersHeader);
+        files.start(kRailParametersHeader);
         std::string list = "experiment,family,weight,speed_kmh,mass_t,alternatives\n";
         char b[160];
         for (std::size_t n = 0; n < experiments.size(); ++n) {
@@ -274,9 +272,8 @@ struct Evolution {
 
     void progress(int done) const {
         if (options.quiet) return;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         std::fprintf(stderr, "\r%s iteration %d/%d %.1f Mt W1 %.3f/%.3f mm ",
-                     detail::progressBar(done, project.wear.iterations, elapsed).c_str(), done, project.wear.iterations,
+                     detail::progressBar(done, project.wear.iterations, started).c_str(), done, project.wear.iterations,
                      done * project.wear.tonnage * 1e-9, 1e3 * railControlParameters(current[0], reference[0]).W1,
                      1e3 * railControlParameters(current[1], reference[1]).W1);
         std::fflush(stderr);
@@ -326,7 +323,7 @@ RailWearResult runRailWear(const RailWearProject& project, const EvolutionOption
     result.tonnage = result.iterations * project.wear.tonnage;
     result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - e.started).count();
     e.log += "stopped: " + result.stopReason + "\n";
-    detail::append(fs::path(options.out) / "run.log", e.log);
+    e.files.appendLog(e.log);
     return result;
 }
 

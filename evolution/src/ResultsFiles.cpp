@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 
+#include "railwear/contact/AtomicFile.h"
 #include "railwear/contact/Error.h"
 #include "railwear/wear/WearDepth.h"
 
@@ -28,6 +29,35 @@ void cutBack(const fs::path& path, std::uintmax_t size) {
         throw Error("the results file is shorter than the state file says: it was changed after the run", path.string());
     fs::resize_file(path, size, ec);
     if (ec) throw Error("cannot cut the file back to its saved length: " + ec.message(), path.string());
+}
+
+AppendedFiles::AppendedFiles(const fs::path& dir, const std::string& csvName) : csv_(dir / csvName), log_(dir / "run.log") {}
+
+void AppendedFiles::start(const std::string& header) {
+    writeFileAtomically(csv_.string(), header);
+    writeFileAtomically(log_.string(), "");
+    csvBytes_ = header.size();
+    logBytes_ = 0;
+}
+
+void AppendedFiles::appendCsv(const std::string& rows) {
+    append(csv_, rows);
+    csvBytes_ += rows.size();
+}
+
+void AppendedFiles::appendLog(std::string& log) {
+    append(log_, log);
+    logBytes_ += log.size();
+    log.clear();
+}
+
+void AppendedFiles::writeLengths(std::ostream& out) const { out << " " << csvBytes_ << " " << logBytes_; }
+
+void AppendedFiles::readLengths(std::istream& in) { in >> csvBytes_ >> logBytes_; }
+
+void AppendedFiles::cutBack() const {
+    detail::cutBack(csv_, csvBytes_);
+    detail::cutBack(log_, logBytes_);
 }
 
 std::string depthRows(const std::string& name, const Profile& reference, const Profile& before, const Profile& after) {

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <istream>
+#include <ostream>
 #include <string>
 
 #include "railwear/contact/Profile.h"
@@ -16,6 +18,27 @@ void append(const std::filesystem::path& path, const std::string& text);
 /// Cuts the file back to `size` bytes (to a saved step, on --continue). @throws Error naming the
 /// file if it is shorter
 void cutBack(const std::filesystem::path& path, std::uintmax_t size);
+
+/// The two files of a results directory that grow by appending — the control parameters' CSV
+/// and run.log — with the lengths a state file records, so that --continue can cut them back.
+class AppendedFiles {
+public:
+    AppendedFiles(const std::filesystem::path& dir, const std::string& csvName);
+    /// A fresh run: the CSV with its header, an empty log.
+    void start(const std::string& header);
+    void appendCsv(const std::string& rows);
+    /// Appends and empties `log`.
+    void appendLog(std::string& log);
+    /// " csvBytes logBytes" for a state file, and read back from one.
+    void writeLengths(std::ostream& out) const;
+    void readLengths(std::istream& in);
+    /// Back to the lengths read (a continued run drops what an interrupted append left).
+    void cutBack() const;
+
+private:
+    std::filesystem::path csv_, log_;
+    std::uintmax_t csvBytes_ = 0, logBytes_ = 0;
+};
 
 /// CSV rows "name,arc_mm,step_depth_mm,total_depth_mm" every 0.5 mm of the new profile's arc: the
 /// depth of `after` below `reference` along its normal (WearDepth.h), and that less the depth of

@@ -4,6 +4,7 @@
 
 #include <oneapi/tbb/info.h>
 
+#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -16,8 +17,9 @@ inline int threadCount(const EvolutionOptions& options, int projectThreads) {
     return options.threads > 0 ? options.threads : projectThreads > 0 ? projectThreads : tbb::info::default_concurrency();
 }
 
-/// "[#####     ] " with the ETA from the time so far: "ETA m:ss".
-inline std::string progressBar(int done, int total, double elapsed) {
+/// "[#####     ] " with the ETA from the time since `started`: "ETA m:ss".
+inline std::string progressBar(int done, int total, std::chrono::steady_clock::time_point started) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     constexpr int width = 30;
     const int filled = total > 0 ? width * done / total : width;
     const int eta = static_cast<int>(done > 0 ? elapsed / done * (total - done) : 0.0);

@@ -34,8 +34,6 @@ namespace railwear {
 namespace {
 
 namespace fs = std::filesystem;
-using detail::append;
-using detail::cutBack;
 using detail::depthFile;
 using detail::kParametersFile;
 using detail::kParametersHeader;
@@ -69,11 +67,12 @@ struct Evolution {
     std::vector<std::pair<int, int>> taskIndex;   // (configuration, speed)
     std::vector<std::string> boundary;            // per task: its state at the last wear step
     std::string log;                              // lines not yet appended to run.log
-    std::uintmax_t csvBytes = 0, logBytes = 0;    // written to control-parameters.csv, run.log
+    detail::AppendedFiles files;                  // control-parameters.csv and run.log
     std::vector<std::size_t> order;               // tasks, the longest runs first
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
-    Evolution(const WheelWearProject& p, const EvolutionOptions& o) : project(p), options(o) {
+    Evolution(const WheelWearProject& p, const EvolutionOptions& o)
+        : project(p), options(o), files(o.out, kParametersFile) {
         model = makeWearModel(p.wear.model, p.wear.parameters, p.file);
         Identifiers ids;
         if (p.vehicleIdentifiers) ids = readIdentifiers(*p.vehicleIdentifiers);
@@ -299,24 +298,15 @@ struct Evolution {
                           1e3 * p[w].dSt.value_or(0.0));
             rows += b;
         }
-        append(out / kParametersFile, rows);
-        csvBytes += rows.size();
-        flushLog();
-    }
-
-    void flushLog() {
-        append(fs::path(options.out) / "run.log", log);
-        logBytes += log.size();
-        log.clear();
+        files.appendCsv(rows);
+        files.appendLog(log);
     }
 
     // A fresh run: the CSV with its header, an empty log, no state of an earlier run.
     void startFiles() {
         const fs::path out(options.out);
         fs::remove(out / kStateFile);
-        writeFileAtomically((out / kParametersFile).string(), kParametersHeader);
-        writeFileAtomically((out / "run.log").string(), "");
-        csvBytes = std::char_traits<char>::length(kParametersHeader);
+        files.start(kParametersHeader);
     }
 
     // The RCF records of the step just run: rcf/step-NNNNNN/<configuration>-<speed>-wsK-side.csv.
@@ -385,7 +375,9 @@ struct Evolution {
     void saveState(int iteration, int step, int global) const {
         std::ostringstream out;
         out << "railwear-wheel-wear-state 3\n" << settings() << "\n";
-        out << iteration << " " << step << " " << global << " " << csvBytes << " " << logBytes << detail::exact(drift) << "\n";
+        out << iteration << " " << step << " " << global;
+        files.writeLengths(out);
+        out << detail::exact(drift) << "\n";
         detail::writeProfilesExact(out, current);
         detail::writeProfilesExact(out, tabled);
         out << "tasks " << boundary.size() << "\n";
@@ -410,7 +402,8 @@ struct Evolution {
             throw Error("the state was saved by a run with other settings (the quick setting and --full differ): "
                         "continue with the settings it was started with", path);
         std::array<int, 3> at{};
-        f >> at[0] >> at[1] >> at[2] >> csvBytes >> logBytes;
+        f >> at[0] >> at[1] >> at[2];
+        files.readLengths(f);
         drift = detail::readExact(f, "the state's table drift");
         if (!f || at[1] < 0 || at[1] >= project.wear.steps || at[0] < 0 || at[0] > project.wear.iterations)
             throw Error("the state file is damaged (position)", path);
@@ -427,8 +420,7 @@ struct Evolution {
         boundary.assign(count, {});
         for (std::string& b : boundary)
             for (int row = 0; row < 4 && std::getline(in, line); ++row) b += line + "\n";
-        cutBack(out / kParametersFile, csvBytes);
-        cutBack(out / "run.log", logBytes);
+        files.cutBack();
         return at;
     }
 
@@ -441,9 +433,8 @@ struct Evolution {
 
     void progress(int global, int total, int iteration, const WheelControlParameters& p) const {
         if (options.quiet) return;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         std::fprintf(stderr, "\r%s step %d/%d it %d/%d %.0f km Sd %.2f Sh %.2f qR %.2f ",
-                     detail::progressBar(global, total, elapsed).c_str(), global, total, iteration + 1,
+                     detail::progressBar(global, total, started).c_str(), global, total, iteration + 1,
                      project.wear.iterations, global * project.wear.mileage * 1e-3, 1e3 * p.Sd, 1e3 * p.Sh, 1e3 * p.qR);
         std::fflush(stderr);
     }
@@ -523,7 +514,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
     result.mileage = global * project.wear.mileage;
     result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - e.started).count();
     e.log += "stopped: " + result.stopReason + "\n";
-    e.flushLog();
+    e.files.appendLog(e.log);
     return result;
 }
 
