@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "railwear/contact/StandardProfiles.h"
 #include "railwear/plugin/Conversions.h"
 #include "railwear/plugin/InertialRails.h"
 #include "railwear/plugin/RailSystem.h"
@@ -50,6 +51,15 @@ struct TrackSetup {
     InertialRailParameters inertialRail;
     Irregularities irregularities;
 };
+
+// S1002 wheels on 60E1 rails at 1:40 on standard gauge.
+inline TrackSetup s1002On60E1() {
+    TrackSetup t;
+    t.wheel = makeS1002();
+    t.rail = make60E1();
+    t.gauge = {1.435, 0.014, 1.0 / 40};
+    return t;
+}
 
 inline ContactModel model(double damping) {
     ContactModel m;

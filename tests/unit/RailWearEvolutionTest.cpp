@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "QuietRun.h"
 #include "Scratch.h"
 #include "Screenshot.h"
 #include "railwear/contact/Error.h"
@@ -53,12 +54,7 @@ RailWearProject project(const std::string& name, bool curve, int iterations, con
 }
 
 RailWearResult run(const RailWearProject& p, const std::string& out, int threads, bool resume = false) {
-    EvolutionOptions o;
-    o.out = (scratch() / out).string();
-    o.threads = threads;
-    o.quiet = true;
-    o.resume = resume;
-    return runRailWear(p, o);
+    return runRailWear(p, test::quietRun(scratch() / out, threads, resume));
 }
 
 // The deepest wear of a rail between lateral positions [from, to] of its profile [m]: the new

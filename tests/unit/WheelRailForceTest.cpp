@@ -139,11 +139,7 @@ TEST(WheelRailForce, FrictionalWorkEqualsTheEnergyLost) {
 TEST(WheelRailForce, QuasiStaticPoseGivesTheContactSolution) {
     // S1002 on 60E1 1:40 at a fixed pose and motion: the element's loads on the left wheel
     // against solveQuasiStatic (what `railwear contact` runs) with the online contact search.
-    TrackSetup t;
-    t.wheel = makeS1002();
-    t.rail = make60E1();
-    t.gauge = {1.435, 0.014, 1.0 / 40};
-    FreeWheelset w(t, model(0.0));
+    FreeWheelset w(s1002On60E1(), model(0.0));
     for (double y : {0.0, 3.1e-3, 6.3e-3}) {
         QuasiStaticCase c;
         c.side = Side::Left;
@@ -174,11 +170,7 @@ TEST(WheelRailForce, QuasiStaticPoseGivesTheContactSolution) {
 TEST(WheelRailForce, HertzPatchesHaveNoConformalCreepage) {
     // The rolling wheelset with the Hertz normal model: its patches roll as their tangent plane
     // (ContactPatch::stripCreepOffset is zero), also in a patch set a Kik-Piotrowski solve used.
-    TrackSetup t;
-    t.wheel = makeS1002();
-    t.rail = make60E1();
-    t.gauge = {1.435, 0.014, 1.0 / 40};
-    FreeWheelset w(t, model(0.0));
+    FreeWheelset w(s1002On60E1(), model(0.0));
     QuasiStaticCase c;
     c.side = Side::Left;
     c.y = 2e-3;

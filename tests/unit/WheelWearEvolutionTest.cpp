@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "QuietRun.h"
 #include "Scratch.h"
 #include "Screenshot.h"
 #include "railwear/contact/Error.h"
@@ -59,12 +60,7 @@ WheelWearProject writeProject(const std::string& name, const std::string& text) 
 }
 
 EvolutionResult run(const WheelWearProject& p, const std::string& out, int threads, bool resume = false) {
-    EvolutionOptions o;
-    o.out = (scratch() / out).string();
-    o.threads = threads;
-    o.quiet = true;
-    o.resume = resume;
-    return runWheelWear(p, o);
+    return runWheelWear(p, test::quietRun(scratch() / out, threads, resume));
 }
 
 // control-parameters.csv as (step, wheelset, side) → the row's numbers.
