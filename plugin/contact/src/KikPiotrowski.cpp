@@ -123,6 +123,7 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
     patch.stride = paddedStride(n);
     patch.elementsPerStrip = std::min(kMaxElementsPerStrip, parameters_.elementsPerStrip);
     patch.stripWidth = dEta;
+    const detail::StripKernel& kernel = detail::stripKernel();
     double d1 = 0.0, d3 = 0.0, area = 0.0, longest = 0.0;
     for (int j = 0; j < n; ++j) {
         const double eta = etaLo + (j + 0.5) * dEta;
@@ -137,8 +138,9 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
         patch.stripCreepOffset[j] = 0.0;
         if (a <= 0.0) continue;
         d1 += 0.5 * pi * a * a * dEta;
-        d3 += a * a * (detail::stripKernel((eta + 0.5 * dEta - etaMax) / a) -
-                       detail::stripKernel((eta - 0.5 * dEta - etaMax) / a));
+        const double inverseA = 1.0 / a;
+        d3 += a * a * (kernel((eta + 0.5 * dEta - etaMax) * inverseA) -
+                       kernel((eta - 0.5 * dEta - etaMax) * inverseA));
         area += 2.0 * a * dEta;
         longest = std::max(longest, 2.0 * a);
     }

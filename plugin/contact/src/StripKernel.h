@@ -5,9 +5,44 @@
 // half-length a between lateral offsets Y1 < Y2 from the reference point is a²·(F(Y2/a) − F(Y1/a)).
 // F is odd; j has a logarithmic singularity at 0 and decays like π/(2t).
 
+#include <cmath>
+#include <numbers>
+#include <vector>
+
 namespace railwear::detail {
 
-/// F(u), from a table built on first use (thread-safe static initialisation).
-double stripKernel(double u);
+/// F(u) from a table on a uniform grid of s = u/(1 + u) ∈ [0, 1): fine where F bends, covering
+/// u < 8191, with the singular start and the logarithmic tail analytic. The evaluation is
+/// inline: Kik-Piotrowski calls it twice per strip.
+class StripKernel {
+public:
+    static constexpr int kNodes = 8192;
+    StripKernel();
+
+    double operator()(double u) const {
+        const double magnitude = std::abs(u);
+        return std::copysign(positive(magnitude), u);
+    }
+
+private:
+    // Below this argument F(u) = 2u·ln(4/u) to within u³·ln(1/u) (from K ≈ ln(4/k′), E ≈ 1).
+    static constexpr double kSmall = 1e-3;
+    static double smallF(double u) { return u > 0.0 ? 2.0 * u * std::log(4.0 / u) : 0.0; }
+
+    double positive(double u) const {
+        if (u <= kSmall) return smallF(u);
+        if (u >= lastU_) return values_.back() + 0.5 * std::numbers::pi * std::log(u / lastU_);
+        const double position = u / (1.0 + u) * kNodes;
+        const int i = static_cast<int>(position);
+        const double f = position - i;
+        return values_[i] + f * (values_[i + 1] - values_[i]);
+    }
+
+    std::vector<double> values_;
+    double lastU_ = 0.0;
+};
+
+/// The table, built on first use (thread-safe static initialisation).
+const StripKernel& stripKernel();
 
 }  // namespace railwear::detail
