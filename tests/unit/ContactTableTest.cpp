@@ -8,6 +8,7 @@
 #include "railwear/contact/ContactTable.h"
 #include "railwear/contact/ProfileIO.h"
 #include "railwear/contact/StandardProfiles.h"
+#include "railwear/contact/WheelRailContact.h"
 
 using namespace railwear;
 
@@ -98,6 +99,66 @@ TEST(ContactTable, PenetrationMatchesSeparationAtTheActualPose) {
             EXPECT_NEAR(overlap, -g.gap * std::cos(g.contactAngle), 0.5e-6)
                 << toString(s) << " y = " << y;
         }
+    }
+}
+
+// The loads on the left wheel at `pose` from the table's aligned state and from the online
+// search at that very pose (exact), frictionless: normal force and lateral force, side frame.
+struct LeftWheelLoads {
+    double normal = 0.0, lateral = 0.0;
+};
+
+LeftWheelLoads leftWheelLoads(const WheelsetContact& state, const WheelsetPose& pose) {
+    ContactModel model;
+    model.material.poissonRatio = 0.28;
+    model.material.youngsModulus = 2.0 * 82e9 * 1.28;
+    const WheelRailContact contact(model);
+    RailFriction frictionless;
+    frictionless.head = frictionless.gaugeSide = 0.0;
+    WheelsetMotion rolling;
+    rolling.velocity = {20.0, 0.0, 0.0};
+    rolling.angularVelocity = {0.0, 20.0 / 0.46, 0.0};
+    PatchSet patches;
+    contact.solveSide(Side::Left, state, pose, rolling, frictionless, patches);
+    LeftWheelLoads l;
+    for (int i = 0; i < patches.count; ++i) {
+        l.normal += patches.patches[i].normalForce;
+        l.lateral += patchLoad(patches.patches[i], pose).force.y();
+    }
+    return l;
+}
+
+TEST(ContactTable, AWheelRolledOffTheRigidRollGetsTheOnlineLoads) {
+    // A rail that rolls on its own (inertial rails) leaves the wheel rolled relative to it by a
+    // milliradian or more. The wheel is pressed 80 µm into its rail at that roll; the table's
+    // aligned state must give the loads of the online search at the same pose. Carried to first
+    // order from the table at the wheelset's own y, the roll's r·α = 0.46 mm of lateral motion
+    // put the flange loads 36-53 % out at 1 mrad and 8× at 3 mrad; a lever taken as −r instead
+    // of the rolled one, 30 % at 3 mrad. (Near y = 6.5 mm, where the contact jumps to the flange
+    // between two nodes, the table's linear rigid pose is itself 90 µm out: not tested here.)
+    Fixture& f = fixture();
+    ContactWorkspace ws;
+    struct Case {
+        double y, roll, tolerance;
+    };
+    for (const Case c : {Case{0.0, -1e-3, 0.03}, Case{0.0, 1e-3, 0.03}, Case{2e-3, -1e-3, 0.03},
+                         Case{2e-3, 1e-3, 0.03}, Case{4e-3, -1e-3, 0.03}, Case{4e-3, 1e-3, 0.03},
+                         Case{5.5e-3, -1e-3, 0.03}, Case{5.5e-3, 1e-3, 0.03},
+                         Case{7.5e-3, -1e-3, 0.04}, Case{7.5e-3, 1e-3, 0.04},
+                         Case{7.5e-3, -3e-3, 0.04}, Case{7.5e-3, 3e-3, 0.04}}) {
+        WheelsetContact rigid, online;
+        ASSERT_TRUE(f.table.lookup(c.y, 0.0, rigid));
+        WheelsetPose pose = rigid.pose;
+        pose.roll += c.roll;
+        f.geometry.evaluate(pose, online, ws);
+        pose.z -= closest(online, Side::Left).geometry.gap + 80e-6;
+        f.geometry.evaluate(pose, online, ws);
+        ASSERT_TRUE(f.table.lookupAligned(pose, 0.46, rigid));
+        const LeftWheelLoads table = leftWheelLoads(rigid, pose), exact = leftWheelLoads(online, pose);
+        const std::string at = "y = " + std::to_string(1e3 * c.y) + " mm, roll " + std::to_string(1e3 * c.roll) + " mrad";
+        ASSERT_GT(exact.normal, 5e3) << at;
+        EXPECT_NEAR(table.normal / exact.normal, 1.0, c.tolerance) << at;
+        EXPECT_NEAR(table.lateral, exact.lateral, c.tolerance * std::abs(exact.lateral) + 300.0) << at;
     }
 }
 

@@ -87,9 +87,9 @@ TEST(WheelsetTrackContact, EachWheelMeetsItsOwnDisplacedRail) {
         EXPECT_NEAR(g.railPose[k].z, -std::sin(roll) * dy + std::cos(roll) * dz, 1e-9) << k;
         EXPECT_NEAR(g.railPose[k].roll, -roll, 1e-12) << k;
     }
-    // The left contact is the table's at the left rail's relative y.
+    // The left contact is the table's where the left wheel lies across the left rail.
     WheelsetContact direct;
-    ASSERT_TRUE(contact.table().lookup(g.railPose[0].y, 0.0, direct));
+    ASSERT_TRUE(contact.table().lookupAligned(g.railPose[0], 0.46, direct));
     const SideContact& left = g.contact[0].side(Side::Left);
     ASSERT_EQ(left.count, direct.side(Side::Left).count);
     EXPECT_NEAR(left.points[0].geometry.railLateral, direct.side(Side::Left).points[0].geometry.railLateral, 1e-9);

@@ -115,9 +115,12 @@ void WheelsetTrackContact::locate(const Eigen::Matrix3d& rotation, const Eigen::
         }
         WheelsetPose& pose = out.railPose[k];
         pose = poseRelativeTo({p.rotation * rail.rotation, p.origin + p.rotation * rail.origin}, rotation, position);
-        if (!table_.lookup(pose.y, pose.yaw, out.contact[k]))
+        // Against a rail that rolls on its own, the wheelset's roll relative to it departs from
+        // the rigid one by milliradians: the table entry is the one where the wheel lies across
+        // the rail as the rolled wheel does.
+        if (!table_.lookupAligned(pose, geometry_.dimensions().nominalRadius, out.contact[k]))
             throw Error("at station " + std::to_string(out.placement.s) + " m the wheelset is " +
-                        mm(pose.y) + " off the " + toString(side) +
+                        mm(pose.y) + " (rolled " + std::to_string(1e3 * pose.roll) + " mrad) off the " + toString(side) +
                         " rail's centred position at yaw " + std::to_string(1e3 * pose.yaw) +
                         " mrad, beyond the contact table (" + mm(table_.lateralMin()) + " to " +
                         mm(table_.lateralMax()) + " at zero yaw): the wheel is climbing or off the rail");

@@ -22,6 +22,7 @@ void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
     const int ny = options_.lateralNodes;
     lateralStep_ = 2.0 * options_.lateralRange / (ny - 1);
     separationStep_ = geometry.options().separationStep;
+    absentGap_ = geometry.options().candidateGapLimit;
     nodes_.assign(static_cast<std::size_t>(ny) * options_.yawNodes.size(), Node{});
     pool_.clear();
     ContactWorkspace ws;
@@ -90,7 +91,7 @@ struct Identity {
 
 }  // namespace
 
-bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
+std::optional<ContactTable::Cell> ContactTable::cell(double y, double yaw) const {
     // Yaw: interpolate in yaw² between the bracketing |yaw| nodes.
     const auto& yn = options_.yawNodes;
     const double a = std::min(std::abs(yaw), yn.back());
@@ -100,12 +101,57 @@ bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
     const int j1 = yn.size() > 1 ? j + 1 : j;
     const int lo = std::max(first_[j], first_[j1]), hi = std::min(last_[j], last_[j1]);
     const double u = (y + options_.lateralRange) / lateralStep_;
-    if (!(u >= lo) || u > hi) return false;
-    const int i = std::max(0, std::min(static_cast<int>(u), hi - 1));
-    const double w = u - i;
+    if (!(u >= lo) || u > hi) return std::nullopt;
+    Cell c;
+    c.i = std::max(0, std::min(static_cast<int>(u), hi - 1));
+    c.j = j;
+    c.j1 = j1;
+    c.w = u - c.i;
     // Even quantities vary with yaw², the longitudinal position (odd) with yaw itself.
-    const double v = yn.size() > 1 ? (a * a - yn[j] * yn[j]) / (yn[j + 1] * yn[j + 1] - yn[j] * yn[j]) : 0.0;
-    const double vOdd = yn.size() > 1 ? (a - yn[j]) / (yn[j + 1] - yn[j]) : 0.0;
+    c.v = yn.size() > 1 ? (a * a - yn[j] * yn[j]) / (yn[j + 1] * yn[j + 1] - yn[j] * yn[j]) : 0.0;
+    c.vOdd = yn.size() > 1 ? (a - yn[j]) / (yn[j + 1] - yn[j]) : 0.0;
+    return c;
+}
+
+double ContactTable::rigidRoll(const Cell& c) const {
+    return (1 - c.w) * (1 - c.v) * node(c.i, c.j).pose.roll + c.w * (1 - c.v) * node(c.i + 1, c.j).pose.roll +
+           (1 - c.w) * c.v * node(c.i, c.j1).pose.roll + c.w * c.v * node(c.i + 1, c.j1).pose.roll;
+}
+
+std::optional<double> ContactTable::alignedLateral(const WheelsetPose& pose, double radius) const {
+    // Secant on F(y') = y' + r·φ_rigid(y') − (y + r·φ): φ_rigid grows with y', so F is monotonic,
+    // and piecewise linear between the nodes, where the secant is exact.
+    const double target = pose.y + radius * pose.roll;
+    auto residual = [&](double y) -> std::optional<double> {
+        const std::optional<Cell> c = cell(y, pose.yaw);
+        if (!c) return std::nullopt;
+        return y + radius * rigidRoll(*c) - target;
+    };
+    double y0 = pose.y;
+    std::optional<double> f0 = residual(y0);
+    if (!f0) return std::nullopt;
+    double y1 = y0 - *f0;
+    for (int iteration = 0; iteration < 8 && std::abs(*f0) > kAlignmentTolerance; ++iteration) {
+        const std::optional<double> f1 = residual(y1);
+        if (!f1) return std::nullopt;
+        const double slope = (*f1 - *f0) / (y1 - y0);
+        y0 = y1;
+        f0 = f1;
+        if (!(slope > 0.0)) break;
+        y1 = y0 - *f0 / slope;
+    }
+    return y0;
+}
+
+bool ContactTable::lookupAligned(const WheelsetPose& pose, double radius, WheelsetContact& out) const {
+    const std::optional<double> y = alignedLateral(pose, radius);
+    return y && lookup(*y, pose.yaw, out);
+}
+
+bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
+    const std::optional<Cell> found = cell(y, yaw);
+    if (!found) return false;
+    const auto [i, j, j1, w, v, vOdd] = *found;
     const double sign = yaw < 0.0 ? -1.0 : 1.0;
 
     struct Source {
@@ -122,6 +168,8 @@ bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
     while (nSources < 4 && (sources[nSources].weight > 0.0 || sources[nSources].oddWeight > 0.0)) ++nSources;
 
     out.pose = {y, 0.0, 0.0, yaw};
+    double totalWeight = 0.0;
+    for (int k = 0; k < nSources; ++k) totalWeight += sources[k].weight;
     for (int k = 0; k < nSources; ++k) {
         out.pose.z += sources[k].weight * sources[k].node->pose.z;
         out.pose.roll += sources[k].weight * sources[k].node->pose.roll;
@@ -171,7 +219,10 @@ bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
                 for (int m = 0; m < id.size; ++m) sum += id.members[m].weight * (*id.members[m].geometry).*field;
                 return sum / id.weight;
             };
-            g.gap = blend(&ContactPointGeometry::gap);
+            // A point that some nodes lack (it appears, vanishes or merges between them) is
+            // taken there as far apart as the search looks: renormalised over the nodes that
+            // have it, it would touch at full strength as soon as their weight is above zero.
+            g.gap = blend(&ContactPointGeometry::gap) + (1.0 - id.weight / totalWeight) * absentGap_;
             g.contactAngle = blend(&ContactPointGeometry::contactAngle);
             g.rollingRadius = blend(&ContactPointGeometry::rollingRadius);
             double x = 0.0;
@@ -209,16 +260,24 @@ bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
 Interpenetration penetration(const WheelsetContact& rigid, Side side, int point,
                              const WheelsetPose& actual) {
     const ContactPointGeometry& g = rigid.side(side).points[point].geometry;
-    // In the side frame: roll change dφ about the axle centre (y_s, z) and height change dz
-    // move a wheel point at (Y, Z) by (−dφ·(Z − z), dz + dφ·(Y − y_s)); Z − z ≈ −r.
+    // In the side frame: lateral change dy, roll change dφ about the axle centre (y_s, z) and
+    // height change dz move a wheel point at (Y, Z) by (dy − dφ·(Z − z), dz + dφ·(Y − y_s)).
+    // The wheel point lies the gap above the rail point. Both levers are the rolled ones: at a
+    // flange, rolled 10 mrad, taking Z − z as −r puts 10 µm of lateral motion in error per
+    // milliradian of dφ. y_s is the actual axle's, about which patchLoad() takes the loads'
+    // moment: to first order the same as the rigid state's, it keeps the loads consistent with
+    // the approach when the aligned state lies off the wheelset's y (a wheelset bouncing on
+    // rolling rails lost 0.5 % of the exchanged energy with the rigid state's y_s).
     const double mirror = side == Side::Left ? 1.0 : -1.0;
     const double dRoll = mirror * (actual.roll - rigid.pose.roll);
+    const double dy = mirror * (actual.y - rigid.pose.y);
     const double dz = actual.z - rigid.pose.z;
-    const double ys = mirror * rigid.pose.y;
+    const double ys = mirror * actual.y;
     const double s = std::sin(g.contactAngle), c = std::cos(g.contactAngle);
     // Approach along the normal: D_y sin δ − D_z cos δ.
-    const double approach = dRoll * g.rollingRadius * s - (dz + dRoll * (g.lateral - ys)) * c;
-    return {approach - g.gap * c, -dRoll * c * c};
+    const double below = rigid.pose.z - (g.vertical + g.gap);  // −(Z − z)
+    const double approach = (dy + dRoll * below) * s - (dz + dRoll * (g.lateral - ys)) * c;
+    return {approach - g.gap * c, -dRoll};
 }
 
 }  // namespace railwear

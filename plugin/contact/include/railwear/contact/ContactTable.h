@@ -11,10 +11,15 @@
 /// blended without copying, aligned on the rail arc coordinate.
 ///
 /// A dynamic pose differs from the rigid one at the same y and yaw by a small height change Δz
-/// and roll change Δφ (both far below 1e-3). penetration() carries that to first order: the
-/// wheel point at η moves by Δφ about the axle and by Δz, so the normal interpenetration is
-/// linear in η (see Interpenetration).
+/// and roll change Δφ. penetration() carries that to first order: the wheel point at η moves by
+/// Δφ about the axle and by Δz, so the normal interpenetration is linear in η (see
+/// Interpenetration). A roll Δφ also moves the wheel's tread across its rail by r·Δφ, and the
+/// contact geometry is far from linear over that distance once Δφ reaches a milliradian (a rail
+/// that rolls on its own, inertial rails): lookupAligned() takes the rigid state whose wheel
+/// lies across the rail where the rolled wheel does, and leaves the first-order terms the tilt
+/// and height only.
 
+#include <optional>
 #include <vector>
 
 #include "railwear/contact/WheelsetContactGeometry.h"
@@ -43,6 +48,12 @@ public:
     /// contact cannot be found far out (a wheel climbing off its rail), the range ends before.
     bool lookup(double y, double yaw, WheelsetContact& out) const;
 
+    /// The rigid-contact geometry whose wheels lie across their rails where those of `pose` do:
+    /// at y' with y' + r·φ_rigid(y') = y + r·φ (r the wheels' nominal rolling radius [m]), so
+    /// that a roll of `pose` away from the rigid one is left as a tilt. Returns false where y'
+    /// is outside the table's range.
+    bool lookupAligned(const WheelsetPose& pose, double radius, WheelsetContact& out) const;
+
     /// The lateral range covered at zero yaw: the options' range, less where a wheel climbed
     /// off its rail (at larger yaw it may end sooner).
     double lateralMin() const { return -options_.lateralRange + first_.front() * lateralStep_; }
@@ -61,6 +72,17 @@ private:
         std::array<int, 2> count{};
         std::array<std::array<NodePoint, kMaxContactPoints>, 2> points;
     };
+    /// Where (y, yaw) falls in the grid: the lower nodes and the interpolation weights.
+    struct Cell {
+        int i, j, j1;          // lateral node, yaw rows
+        double w, v, vOdd;     // weights in y, in yaw² and in yaw
+    };
+    std::optional<Cell> cell(double y, double yaw) const;
+    double rigidRoll(const Cell& c) const;
+    std::optional<double> alignedLateral(const WheelsetPose& pose, double radius) const;
+    /// Lateral mismatch left to penetration()'s first order by lookupAligned() [m].
+    static constexpr double kAlignmentTolerance = 1e-7;
+
     const Node& node(int lateral, int yaw) const {
         return nodes_[static_cast<std::size_t>(yaw) * options_.lateralNodes + lateral];
     }
@@ -70,6 +92,7 @@ private:
 
     Options options_;
     double lateralStep_ = 0.0, separationStep_ = 0.0;
+    double absentGap_ = 1e-3;  // the gap of a point where a node lacks it [m]
     std::vector<int> first_, last_;  // valid lateral nodes of each yaw row
     std::vector<Node> nodes_;
     std::vector<SeparationNode> pool_;
@@ -82,8 +105,8 @@ struct Interpenetration {
     double slope;    ///< d/dη, from the roll difference [-]
 };
 
-/// For a point of a rigid-contact state (`rigid`, e.g. from ContactTable::lookup) and the
-/// actual wheelset pose at the same lateral displacement.
+/// For a point of a rigid-contact state (`rigid`, e.g. from ContactTable::lookupAligned) and
+/// the actual wheelset pose near it.
 Interpenetration penetration(const WheelsetContact& rigid, Side side, int point,
                              const WheelsetPose& actual);
 
