@@ -37,3 +37,6 @@ railwear_add_library(railwear_contact contact
 )
 target_link_libraries(railwear_contact PUBLIC Eigen3::Eigen PRIVATE tinyxml2::tinyxml2)
 railwear_numeric_target(railwear_contact)
+# FASTSIM's element step is cloned for AVX-512 (which has FMA) and AVX2 (which has not): without
+# contraction every clone rounds alike, so results do not depend on which one the CPU picks.
+set_source_files_properties(src/FastSim.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -2,6 +2,7 @@
 // A scratch directory per test process and whole-file reading, for tests that write result
 // directories.
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -14,16 +15,16 @@
 
 namespace railwear::test {
 
-/// A directory removed with everything in it when the test process ends (kept if the
-/// environment sets RAILWEAR_KEEP_SCRATCH, to look at a failed test's files): each test
-/// process writes result directories of up to tens of megabytes.
+/// A directory removed with everything in it when the test process ends, unless a test failed
+/// or the environment sets RAILWEAR_KEEP_SCRATCH (to look at the files): each test process
+/// writes result directories of up to tens of megabytes.
 class ScratchDirectory {
 public:
     explicit ScratchDirectory(std::filesystem::path path) : path_(std::move(path)) {
         std::filesystem::create_directories(path_);
     }
     ~ScratchDirectory() {
-        if (std::getenv("RAILWEAR_KEEP_SCRATCH")) return;
+        if (std::getenv("RAILWEAR_KEEP_SCRATCH") || ::testing::UnitTest::GetInstance()->Failed()) return;
         std::error_code ignored;
         std::filesystem::remove_all(path_, ignored);
     }
@@ -35,7 +36,8 @@ private:
     std::filesystem::path path_;
 };
 
-/// temp/railwear-test-<name>-<pid>, created once per process and removed at its end.
+/// temp/railwear-test-<name>-<pid>, created once per process (by the first name asked for: a
+/// test program uses one) and removed at its end.
 inline const std::filesystem::path& scratch(const std::string& name) {
     static const ScratchDirectory dir(std::filesystem::temp_directory_path() /
                                       ("railwear-test-" + name + "-" + std::to_string(::getpid())));

@@ -102,13 +102,13 @@ TEST(ContactTable, PenetrationMatchesSeparationAtTheActualPose) {
     }
 }
 
-// The loads on the left wheel at `pose` from the table's aligned state and from the online
-// search at that very pose (exact), frictionless: normal force and lateral force, side frame.
-struct LeftWheelLoads {
+// The loads on one wheel at `pose` from a contact state (the table's aligned one, or the online
+// search's at that very pose), frictionless: normal force and lateral force, track frame.
+struct WheelLoads {
     double normal = 0.0, lateral = 0.0;
 };
 
-LeftWheelLoads leftWheelLoads(const WheelsetContact& state, const WheelsetPose& pose) {
+WheelLoads wheelLoads(Side side, const WheelsetContact& state, const WheelsetPose& pose) {
     ContactModel model;
     model.material.poissonRatio = 0.28;
     model.material.youngsModulus = 2.0 * 82e9 * 1.28;
@@ -119,8 +119,8 @@ LeftWheelLoads leftWheelLoads(const WheelsetContact& state, const WheelsetPose& 
     rolling.velocity = {20.0, 0.0, 0.0};
     rolling.angularVelocity = {0.0, 20.0 / 0.46, 0.0};
     PatchSet patches;
-    contact.solveSide(Side::Left, state, pose, rolling, frictionless, patches);
-    LeftWheelLoads l;
+    contact.solveSide(side, state, pose, rolling, frictionless, patches);
+    WheelLoads l;
     for (int i = 0; i < patches.count; ++i) {
         l.normal += patches.patches[i].normalForce;
         l.lateral += patchLoad(patches.patches[i], pose).force.y();
@@ -146,20 +146,42 @@ TEST(ContactTable, AWheelRolledOffTheRigidRollGetsTheOnlineLoads) {
                          Case{5.5e-3, -1e-3, 0.03}, Case{5.5e-3, 1e-3, 0.03},
                          Case{7.5e-3, -1e-3, 0.04}, Case{7.5e-3, 1e-3, 0.04},
                          Case{7.5e-3, -3e-3, 0.04}, Case{7.5e-3, 3e-3, 0.04}}) {
-        WheelsetContact rigid, online;
-        ASSERT_TRUE(f.table.lookup(c.y, 0.0, rigid));
-        WheelsetPose pose = rigid.pose;
-        pose.roll += c.roll;
-        f.geometry.evaluate(pose, online, ws);
-        pose.z -= closest(online, Side::Left).geometry.gap + 80e-6;
-        f.geometry.evaluate(pose, online, ws);
-        ASSERT_TRUE(f.table.lookupAligned(pose, 0.46, rigid));
-        const LeftWheelLoads table = leftWheelLoads(rigid, pose), exact = leftWheelLoads(online, pose);
-        const std::string at = "y = " + std::to_string(1e3 * c.y) + " mm, roll " + std::to_string(1e3 * c.roll) + " mrad";
-        ASSERT_GT(exact.normal, 5e3) << at;
-        EXPECT_NEAR(table.normal / exact.normal, 1.0, c.tolerance) << at;
-        EXPECT_NEAR(table.lateral, exact.lateral, c.tolerance * std::abs(exact.lateral) + 300.0) << at;
+        // The left wheel, and the right one in the mirrored pose (its own y and roll reversed).
+        for (Side side : {Side::Left, Side::Right}) {
+            const double mirror = side == Side::Left ? 1.0 : -1.0;
+            WheelsetContact rigid, online;
+            ASSERT_TRUE(f.table.lookup(mirror * c.y, 0.0, rigid));
+            WheelsetPose pose = rigid.pose;
+            pose.roll += mirror * c.roll;
+            f.geometry.evaluate(pose, online, ws);
+            pose.z -= closest(online, side).geometry.gap + 80e-6;
+            f.geometry.evaluate(pose, online, ws);
+            ASSERT_TRUE(f.table.lookupAligned(pose, 0.46, rigid));
+            const WheelLoads table = wheelLoads(side, rigid, pose), exact = wheelLoads(side, online, pose);
+            const std::string at = std::string(toString(side)) + " wheel, its y = " + std::to_string(1e3 * c.y) +
+                                   " mm, roll " + std::to_string(1e3 * c.roll) + " mrad";
+            ASSERT_GT(exact.normal, 5e3) << at;
+            EXPECT_NEAR(table.normal / exact.normal, 1.0, c.tolerance) << at;
+            EXPECT_NEAR(table.lateral, exact.lateral, c.tolerance * std::abs(exact.lateral) + 300.0) << at;
+        }
     }
+}
+
+TEST(ContactTable, AlignedLookupFindsPositionsNearTheEndOfTheTable) {
+    // Rolled 3 mrad towards the flange, a wheel whose aligned position lies inside the table
+    // near its end is found (a first step of F/1 overshoots by the slope 1 + r·dφ/dy, about 2
+    // there); rolled further, so that it lies beyond, it is not.
+    Fixture& f = fixture();
+    WheelsetContact c;
+    const double end = f.table.lateralMax();
+    ASSERT_TRUE(f.table.lookup(end - 0.3e-3, 0.0, c));
+    WheelsetPose pose = c.pose;
+    pose.y -= 0.46 * 3e-3;  // the same place across the rail, with 3 mrad more roll
+    pose.roll += 3e-3;
+    ASSERT_TRUE(f.table.lookupAligned(pose, 0.46, c));
+    EXPECT_NEAR(c.pose.y, end - 0.3e-3, 1e-6);
+    pose.roll += 2e-3;  // 0.9 mm further across
+    EXPECT_FALSE(f.table.lookupAligned(pose, 0.46, c));
 }
 
 TEST(ContactTable, OutsideTheRangeIsReported) {

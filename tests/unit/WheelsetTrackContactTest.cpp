@@ -169,7 +169,10 @@ TEST(WheelsetTrackContact, AWheelAtTheEndOfTheTableIsClimbing) {
     const WheelsetTrackContact contact(track, wheel, wheel, {1.360, 0.070, 0.46}, ContactModel{});
     WheelsetTrackGeometry g;
     auto at = [&](double y) {
-        const auto [R, p] = inGround(*track, 5.0, {y, 0.46, 0.0, 0.0});  // on the tangent: no widening
+        // At its rigid roll: where the wheel lies across its rail depends on the roll.
+        WheelsetContact rigid;
+        EXPECT_TRUE(contact.table().lookup(y, 0.0, rigid));
+        const auto [R, p] = inGround(*track, 5.0, rigid.pose);  // on the tangent: no widening
         contact.locate(R, p, 5.0, g);
         return contact.climbing(g);
     };

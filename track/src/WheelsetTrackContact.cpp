@@ -120,10 +120,12 @@ void WheelsetTrackContact::locate(const Eigen::Matrix3d& rotation, const Eigen::
         // the rail as the rolled wheel does.
         if (!table_.lookupAligned(pose, geometry_.dimensions().nominalRadius, out.contact[k]))
             throw Error("at station " + std::to_string(out.placement.s) + " m the wheelset is " +
-                        mm(pose.y) + " (rolled " + std::to_string(1e3 * pose.roll) + " mrad) off the " + toString(side) +
+                        mm(pose.y) + " off the " + toString(side) +
                         " rail's centred position at yaw " + std::to_string(1e3 * pose.yaw) +
-                        " mrad, beyond the contact table (" + mm(table_.lateralMin()) + " to " +
-                        mm(table_.lateralMax()) + " at zero yaw): the wheel is climbing or off the rail");
+                        " mrad and rolled " + std::to_string(1e3 * pose.roll) +
+                        " mrad relative to it, which puts the wheel across the rail beyond the contact table (" +
+                        mm(table_.lateralMin()) + " to " + mm(table_.lateralMax()) +
+                        " at zero yaw): the wheel is climbing or off the rail");
     }
 }
 
@@ -170,7 +172,11 @@ void WheelsetTrackContact::solve(const WheelsetTrackGeometry& g, const Eigen::Ve
 
 std::optional<std::string> WheelsetTrackContact::climbing(const WheelsetTrackGeometry& g, double margin) const {
     for (Side side : {Side::Left, Side::Right}) {
-        const double y = g.railPose[static_cast<int>(side)].y;
+        // The wheelset's lateral position relative to the rail, or where the wheel lies across
+        // it (the aligned table position, see locate), whichever is further out.
+        const int k = static_cast<int>(side);
+        const double pose = g.railPose[k].y, across = g.contact[k].pose.y;
+        const double y = std::abs(across) > std::abs(pose) ? across : pose;
         // Displaced to the left (y > 0) the left wheel rides up its rail, to the right the right.
         const bool up = y > table_.lateralMax() - margin, down = y < table_.lateralMin() + margin;
         if (up || down)

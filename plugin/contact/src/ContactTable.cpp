@@ -91,56 +91,72 @@ struct Identity {
 
 }  // namespace
 
-std::optional<ContactTable::Cell> ContactTable::cell(double y, double yaw) const {
-    // Yaw: interpolate in yaw² between the bracketing |yaw| nodes.
+ContactTable::YawRows ContactTable::yawRows(double yaw) const {
+    // Interpolate in yaw² between the bracketing |yaw| nodes, and in yaw for odd quantities.
     const auto& yn = options_.yawNodes;
     const double a = std::min(std::abs(yaw), yn.back());
-    int j = 0;
-    while (j + 2 < static_cast<int>(yn.size()) && a > yn[j + 1]) ++j;
-    // Lateral: inside the range both yaw rows cover.
-    const int j1 = yn.size() > 1 ? j + 1 : j;
-    const int lo = std::max(first_[j], first_[j1]), hi = std::min(last_[j], last_[j1]);
-    const double u = (y + options_.lateralRange) / lateralStep_;
-    if (!(u >= lo) || u > hi) return std::nullopt;
-    Cell c;
-    c.i = std::max(0, std::min(static_cast<int>(u), hi - 1));
-    c.j = j;
-    c.j1 = j1;
-    c.w = u - c.i;
-    // Even quantities vary with yaw², the longitudinal position (odd) with yaw itself.
-    c.v = yn.size() > 1 ? (a * a - yn[j] * yn[j]) / (yn[j + 1] * yn[j + 1] - yn[j] * yn[j]) : 0.0;
-    c.vOdd = yn.size() > 1 ? (a - yn[j]) / (yn[j + 1] - yn[j]) : 0.0;
-    return c;
+    YawRows r;
+    while (r.j + 2 < static_cast<int>(yn.size()) && a > yn[r.j + 1]) ++r.j;
+    r.j1 = yn.size() > 1 ? r.j + 1 : r.j;
+    if (yn.size() > 1) {
+        const double lo = yn[r.j], hi = yn[r.j + 1];
+        r.v = (a * a - lo * lo) / (hi * hi - lo * lo);
+        r.vOdd = (a - lo) / (hi - lo);
+    }
+    // Lateral: inside the range both rows cover.
+    r.first = std::max(first_[r.j], first_[r.j1]);
+    r.last = std::min(last_[r.j], last_[r.j1]);
+    return r;
 }
 
-double ContactTable::rigidRoll(const Cell& c) const {
-    return (1 - c.w) * (1 - c.v) * node(c.i, c.j).pose.roll + c.w * (1 - c.v) * node(c.i + 1, c.j).pose.roll +
-           (1 - c.w) * c.v * node(c.i, c.j1).pose.roll + c.w * c.v * node(c.i + 1, c.j1).pose.roll;
+std::optional<ContactTable::Cell> ContactTable::cell(double y, double yaw) const {
+    const YawRows r = yawRows(yaw);
+    const double u = (y + options_.lateralRange) / lateralStep_;
+    if (!(u >= r.first) || u > r.last) return std::nullopt;
+    const int i = std::max(0, std::min(static_cast<int>(u), r.last - 1));
+    return Cell{r, i, u - i};
+}
+
+double ContactTable::blendPose(const Cell& c, double WheelsetPose::*field) const {
+    const double v = c.rows.v;
+    return (1 - c.w) * (1 - v) * node(c.i, c.rows.j).pose.*field +
+           c.w * (1 - v) * node(c.i + 1, c.rows.j).pose.*field +
+           (1 - c.w) * v * node(c.i, c.rows.j1).pose.*field + c.w * v * node(c.i + 1, c.rows.j1).pose.*field;
+}
+
+double ContactTable::rollSlope(const Cell& c) const {
+    const double v = c.rows.v;
+    const double j = node(c.i + 1, c.rows.j).pose.roll - node(c.i, c.rows.j).pose.roll;
+    const double j1 = node(c.i + 1, c.rows.j1).pose.roll - node(c.i, c.rows.j1).pose.roll;
+    return ((1 - v) * j + v * j1) / lateralStep_;
 }
 
 std::optional<double> ContactTable::alignedLateral(const WheelsetPose& pose, double radius) const {
-    // Secant on F(y') = y' + r·φ_rigid(y') − (y + r·φ): φ_rigid grows with y', so F is monotonic,
-    // and piecewise linear between the nodes, where the secant is exact.
+    // F(y') = y' + r·φ_rigid(y') − (y + r·φ) is piecewise linear between the nodes, and
+    // increasing wherever dφ_rigid/dy' > −1/r (a rigid roll changes by far less per metre, even
+    // on hollow worn wheels): Newton with each cell's own slope is exact in the cell that holds
+    // the root. Iterates stay inside the table; the root lies beyond it if F keeps its sign at
+    // the end. A wheelset beyond the table itself is off it, whatever its roll.
+    if (!cell(pose.y, pose.yaw)) return std::nullopt;
+    const YawRows rows = yawRows(pose.yaw);
+    const double lower = -options_.lateralRange + rows.first * lateralStep_;
+    const double upper = -options_.lateralRange + rows.last * lateralStep_;
     const double target = pose.y + radius * pose.roll;
-    auto residual = [&](double y) -> std::optional<double> {
-        const std::optional<Cell> c = cell(y, pose.yaw);
-        if (!c) return std::nullopt;
-        return y + radius * rigidRoll(*c) - target;
-    };
-    double y0 = pose.y;
-    std::optional<double> f0 = residual(y0);
-    if (!f0) return std::nullopt;
-    double y1 = y0 - *f0;
-    for (int iteration = 0; iteration < 8 && std::abs(*f0) > kAlignmentTolerance; ++iteration) {
-        const std::optional<double> f1 = residual(y1);
-        if (!f1) return std::nullopt;
-        const double slope = (*f1 - *f0) / (y1 - y0);
-        y0 = y1;
-        f0 = f1;
-        if (!(slope > 0.0)) break;
-        y1 = y0 - *f0 / slope;
+    double y = pose.y, best = y, bestResidual = HUGE_VAL;
+    for (int iteration = 0; iteration < kAlignmentIterations; ++iteration) {
+        const Cell c = *cell(y, pose.yaw);
+        const double f = y + radius * blendPose(c, &WheelsetPose::roll) - target;
+        if (std::abs(f) < std::abs(bestResidual)) {
+            best = y;
+            bestResidual = f;
+        }
+        const double slope = 1.0 + radius * rollSlope(c);
+        if (std::abs(f) <= kAlignmentTolerance || !(slope > 0.0)) break;
+        const double next = std::clamp(y - f / slope, lower, upper);
+        if (next == y) return std::nullopt;  // pinned at an end of the table
+        y = next;
     }
-    return y0;
+    return best;
 }
 
 bool ContactTable::lookupAligned(const WheelsetPose& pose, double radius, WheelsetContact& out) const {
@@ -151,7 +167,9 @@ bool ContactTable::lookupAligned(const WheelsetPose& pose, double radius, Wheels
 bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
     const std::optional<Cell> found = cell(y, yaw);
     if (!found) return false;
-    const auto [i, j, j1, w, v, vOdd] = *found;
+    const Cell& c = *found;
+    const int i = c.i, j = c.rows.j, j1 = c.rows.j1;
+    const double w = c.w, v = c.rows.v, vOdd = c.rows.vOdd;
     const double sign = yaw < 0.0 ? -1.0 : 1.0;
 
     struct Source {
@@ -167,13 +185,9 @@ bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
     int nSources = 0;
     while (nSources < 4 && (sources[nSources].weight > 0.0 || sources[nSources].oddWeight > 0.0)) ++nSources;
 
-    out.pose = {y, 0.0, 0.0, yaw};
+    out.pose = {y, blendPose(c, &WheelsetPose::z), blendPose(c, &WheelsetPose::roll), yaw};
     double totalWeight = 0.0;
     for (int k = 0; k < nSources; ++k) totalWeight += sources[k].weight;
-    for (int k = 0; k < nSources; ++k) {
-        out.pose.z += sources[k].weight * sources[k].node->pose.z;
-        out.pose.roll += sources[k].weight * sources[k].node->pose.roll;
-    }
     for (int s = 0; s < 2; ++s) {
         // Group the nodes' points into identities by their position on the rail.
         std::array<Identity, 2 * kMaxContactPoints> ids;
@@ -209,6 +223,9 @@ bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
         // The heaviest identities, blended with their weights renormalised.
         detail::insertionSort(ids.begin(), ids.begin() + nIds,
                               [](const Identity& p, const Identity& q) { return p.weight > q.weight; });
+        // An identity of zero weight (only in nodes whose even weight rounds to zero) has no
+        // geometry to blend.
+        while (nIds > 0 && !(ids[nIds - 1].weight > 0.0)) --nIds;
         SideContact& sc = out.sides[s];
         sc.count = std::min(nIds, kMaxContactPoints);
         for (int q = 0; q < sc.count; ++q) {
@@ -220,9 +237,12 @@ bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
                 return sum / id.weight;
             };
             // A point that some nodes lack (it appears, vanishes or merges between them) is
-            // taken there as far apart as the search looks: renormalised over the nodes that
-            // have it, it would touch at full strength as soon as their weight is above zero.
-            g.gap = blend(&ContactPointGeometry::gap) + (1.0 - id.weight / totalWeight) * absentGap_;
+            // taken there as far apart as the search looks (absentGap_): renormalised over the
+            // nodes that have it, it would touch at full strength as soon as their weight is
+            // above zero.
+            g.gap = blend(&ContactPointGeometry::gap);
+            if (id.weight < totalWeight)
+                g.gap = (id.weight * g.gap + (totalWeight - id.weight) * absentGap_) / totalWeight;
             g.contactAngle = blend(&ContactPointGeometry::contactAngle);
             g.rollingRadius = blend(&ContactPointGeometry::rollingRadius);
             double x = 0.0;
@@ -264,10 +284,11 @@ Interpenetration penetration(const WheelsetContact& rigid, Side side, int point,
     // height change dz move a wheel point at (Y, Z) by (dy − dφ·(Z − z), dz + dφ·(Y − y_s)).
     // The wheel point lies the gap above the rail point. Both levers are the rolled ones: at a
     // flange, rolled 10 mrad, taking Z − z as −r puts 10 µm of lateral motion in error per
-    // milliradian of dφ. y_s is the actual axle's, about which patchLoad() takes the loads'
-    // moment: to first order the same as the rigid state's, it keeps the loads consistent with
-    // the approach when the aligned state lies off the wheelset's y (a wheelset bouncing on
-    // rolling rails lost 0.5 % of the exchanged energy with the rigid state's y_s).
+    // milliradian of dφ. y_s is the actual axle's, as in patchLoad()'s moment: to first order
+    // the same as the rigid state's, it was found to keep the loads nearer the gradient of the
+    // approach when the aligned state lies off the wheelset's y (a wheelset bouncing on rolling
+    // rails lost 0.5 % of the exchanged energy with the rigid state's y_s, 0.05 % with this; the
+    // vertical lever stays the rigid state's, off the rolled one by dφ·(Y − y_s)).
     const double mirror = side == Side::Left ? 1.0 : -1.0;
     const double dRoll = mirror * (actual.roll - rigid.pose.roll);
     const double dy = mirror * (actual.y - rigid.pose.y);

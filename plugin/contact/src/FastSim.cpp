@@ -59,17 +59,17 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void marchEl
         const double wx = s.xi[j] - m.phi * s.dy[j], wy = m.eta + m.phi * xs;
         const double prevX = s.tx[j], prevY = s.ty[j];
         const double trialX = prevX - gx * h, trialY = prevY - gy * h;
-        const double trial = std::sqrt(trialX * trialX + trialY * trialY) + tiny;
-        const double gSquared = gx * gx + gy * gy + tiny;
+        const double trial = std::sqrt(trialX * trialX + trialY * trialY);
+        const double trialGuarded = trial + tiny, gSquared = gx * gx + gy * gy + tiny;
         // One division for both 1/|trial| and 1/|g|² (the divider is the loop's bottleneck);
         // tiny = 1e-150 keeps their product clear of underflow.
-        const double inverseProduct = 1.0 / (trial * gSquared);
+        const double inverseProduct = 1.0 / (trialGuarded * gSquared);
         const double inverseTrial = inverseProduct * gSquared;
         const double kept = std::min(trial, bound);
         const double cut = kept * inverseTrial;  // 1 in adhesion
         // Flexibility |w|/|g| times V: the rate at which excess traction becomes slip.
         const double rate =
-            m.speed * std::sqrt((wx * wx + wy * wy) * gSquared) * inverseProduct * trial;
+            m.speed * std::sqrt((wx * wx + wy * wy) * gSquared) * inverseProduct * trialGuarded;
         const double slip = rate * (trial - kept) * s.inverseDx[j] * inverseStepFraction;
         const double newX = trialX * cut, newY = trialY * cut;
         // Dissipation of the step: the work of the traction on the rigid slip, less the elastic

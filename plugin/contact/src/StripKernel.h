@@ -5,6 +5,7 @@
 // half-length a between lateral offsets Y1 < Y2 from the reference point is a²·(F(Y2/a) − F(Y1/a)).
 // F is odd; j has a logarithmic singularity at 0 and decays like π/(2t).
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -33,7 +34,8 @@ private:
         if (u <= kSmall) return smallF(u);
         if (u >= lastU_) return values_.back() + 0.5 * std::numbers::pi * std::log(u / lastU_);
         const double position = u / (1.0 + u) * kNodes;
-        const int i = static_cast<int>(position);
+        // u just below lastU_ can round to the last node: interpolate in the last cell then.
+        const int i = std::min(static_cast<int>(position), kNodes - 2);
         const double f = position - i;
         return values_[i] + f * (values_[i + 1] - values_[i]);
     }

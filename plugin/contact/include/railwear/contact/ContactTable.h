@@ -10,14 +10,14 @@
 /// neighbouring nodes are matched by their position on the rail; separation functions are
 /// blended without copying, aligned on the rail arc coordinate.
 ///
-/// A dynamic pose differs from the rigid one at the same y and yaw by a small height change Δz
-/// and roll change Δφ. penetration() carries that to first order: the wheel point at η moves by
-/// Δφ about the axle and by Δz, so the normal interpenetration is linear in η (see
-/// Interpenetration). A roll Δφ also moves the wheel's tread across its rail by r·Δφ, and the
+/// A dynamic pose differs from a nearby rigid one by small changes of lateral position Δy,
+/// height Δz and roll Δφ. penetration() carries them to first order: the wheel point at η moves
+/// by Δy, by Δφ about the axle and by Δz, so the normal interpenetration is linear in η (see
+/// Interpenetration). A roll Δφ moves the wheel's tread across its rail by about r·Δφ, and the
 /// contact geometry is far from linear over that distance once Δφ reaches a milliradian (a rail
-/// that rolls on its own, inertial rails): lookupAligned() takes the rigid state whose wheel
-/// lies across the rail where the rolled wheel does, and leaves the first-order terms the tilt
-/// and height only.
+/// that rolls on its own, inertial rails): lookupAligned() takes the rigid state whose wheel lies
+/// across the rail where the rolled wheel does, so that first order is left mainly the tilt and
+/// the height (and a lateral rest of about (r_contact − r)·Δφ).
 
 #include <optional>
 #include <vector>
@@ -72,16 +72,29 @@ private:
         std::array<int, 2> count{};
         std::array<std::array<NodePoint, kMaxContactPoints>, 2> points;
     };
-    /// Where (y, yaw) falls in the grid: the lower nodes and the interpolation weights.
-    struct Cell {
-        int i, j, j1;          // lateral node, yaw rows
-        double w, v, vOdd;     // weights in y, in yaw² and in yaw
+    /// The yaw rows that (|yaw|) falls between, their weights (in yaw² for even quantities, in
+    /// yaw for odd ones) and the lateral nodes both rows cover.
+    struct YawRows {
+        int j = 0, j1 = 0;
+        double v = 0.0, vOdd = 0.0;
+        int first = 0, last = 0;
     };
+    /// Where (y, yaw) falls in the grid: the rows, the lower lateral node and its weight.
+    struct Cell {
+        YawRows rows;
+        int i = 0;
+        double w = 0.0;
+    };
+    YawRows yawRows(double yaw) const;
     std::optional<Cell> cell(double y, double yaw) const;
-    double rigidRoll(const Cell& c) const;
+    /// A pose field blended over the cell's four nodes, and the rigid roll's slope in y [1/m].
+    double blendPose(const Cell& c, double WheelsetPose::*field) const;
+    double rollSlope(const Cell& c) const;
     std::optional<double> alignedLateral(const WheelsetPose& pose, double radius) const;
-    /// Lateral mismatch left to penetration()'s first order by lookupAligned() [m].
+    /// Lateral mismatch left to penetration()'s first order by lookupAligned() [m], and the
+    /// Newton steps allowed (a root is found in one or two cells' steps).
     static constexpr double kAlignmentTolerance = 1e-7;
+    static constexpr int kAlignmentIterations = 8;
 
     const Node& node(int lateral, int yaw) const {
         return nodes_[static_cast<std::size_t>(yaw) * options_.lateralNodes + lateral];

@@ -69,9 +69,10 @@ class WheelRailContact {
 public:
     explicit WheelRailContact(const ContactModel& model);
 
-    /// Solves every patch of both wheels. `state` holds the contact points at the actual y and
-    /// yaw (a contact-table lookup, or an online evaluation at `pose` itself); `pose` and
-    /// `motion` are the wheelset's actual state. No allocation.
+    /// Solves every patch of both wheels. `state` holds the contact points of a rigid state near
+    /// the actual pose (a contact-table lookup, ContactTable::lookupAligned, or an online
+    /// evaluation at `pose` itself); `pose` and `motion` are the wheelset's actual state. No
+    /// allocation.
     void solve(const WheelsetContact& state, const WheelsetPose& pose,
                const WheelsetMotion& motion, const std::array<RailFriction, 2>& friction,
                PatchSet& out) const;
