@@ -150,7 +150,7 @@ TEST(WheelsetTrackContact, LeavingTheTableOrTheSectionIsAnError) {
     const Profile wheel = makeS1002();
     const WheelsetTrackContact contact(track, wheel, wheel, {1.360, 0.070, 0.46}, ContactModel{});
     WheelsetTrackGeometry g;
-    const auto [R, p] = inGround(*track, 100.0, {25e-3, 0.46, 0.0, 0.0});
+    const auto [R, p] = inGround(*track, 100.0, {35e-3, 0.46, 0.0, 0.0});
     try {
         contact.locate(R, p, 100.0, g);
         FAIL() << "no error";
@@ -159,6 +159,45 @@ TEST(WheelsetTrackContact, LeavingTheTableOrTheSectionIsAnError) {
     }
     const Eigen::Vector3d beyond(-3.0, 0.0, 0.46);
     EXPECT_THROW(contact.locate(Eigen::Matrix3d::Identity(), beyond, 0.0, g), Error);
+}
+
+TEST(WheelsetTrackContact, AWheelsetFlangingInAWidenedCurveIsOnTheTable) {
+    // GOST 10791 wheels on R65 rails, 1520 mm track widened by 10 mm in a 350 m curve to the
+    // right: flanging on the outer (left) rail with 3 mm of flange wear, the wheelset lies
+    // 21 mm off the inner rail's centred position. The table must reach it (at ±20 mm the
+    // full wheel-wear sample stopped at 12,000 km with a "climbing" wheel that was flanging).
+    CurveParameters c;
+    c.leadTangent = 10.0;
+    c.entryTransition = 50.0;
+    c.arc = 100.0;
+    c.radius = -350.0;
+    c.cant = 0.100;
+    c.exitTransition = 50.0;
+    c.gaugeWidening = 0.010;
+    const Profile rail = makeR65(), wheel = makeGostWagonWheel();
+    const auto track = std::make_shared<Track>(Track{TrackLayout::curves({c}, 250.0),
+                                                     Rails{rail, rail, {1.520, 0.013, 1.0 / 20}, {}},
+                                                     Irregularities{}, TrackModel::RigidRails, {}});
+    const WheelsetTrackContact contact(track, wheel, wheel, {1.440, 0.070, 0.475}, ContactModel{});
+    // First flange contact of the left wheel, relative to its rail.
+    WheelsetContact rigid;
+    double flange = 0.0;
+    for (double y = 0.0; y < 15e-3 && flange == 0.0; y += 0.1e-3) {
+        ASSERT_TRUE(contact.table().lookup(y, 0.0, rigid));
+        const SideContact& left = rigid.side(Side::Left);
+        for (int k = 0; k < left.count; ++k)
+            if (left.points[k].geometry.contactAngle > 0.8 && left.points[k].geometry.gap < 1e-6) flange = y;
+    }
+    ASSERT_GT(flange, 5e-3);
+    ASSERT_TRUE(contact.table().lookup(flange, 0.0, rigid));
+    WheelsetPose pose = rigid.pose;
+    pose.y += 5e-3 + 3e-3;  // the left rail lies 5 mm to the left; 3 mm further, as a worn flange lets it
+    const double s = 100.0;   // in the arc
+    const auto [R, p] = inGround(*track, s, pose);
+    WheelsetTrackGeometry g;
+    ASSERT_NO_THROW(contact.locate(R, p, s, g));
+    EXPECT_GT(g.railPose[1].y, 20.5e-3);
+    EXPECT_FALSE(contact.climbing(g).has_value()) << *contact.climbing(g);
 }
 
 TEST(WheelsetTrackContact, AWheelAtTheEndOfTheTableIsClimbing) {

@@ -49,10 +49,12 @@ WheelsetPose poseRelativeTo(const Frame& frame, const Eigen::Matrix3d& rotation,
 
 ContactTable::Options WheelsetTrackContact::defaultTableOptions() {
     ContactTable::Options o;
-    // ±20 mm: the flangeway of 1520 mm track with 10 mm of widening is ±12 mm, and each wheel is
-    // looked up against its own rail, displaced by half the widening.
-    o.lateralRange = 20e-3;
-    o.lateralNodes = 401;
+    // ±30 mm. Each wheel is looked up against its own rail, and in a widened curve the rails
+    // lie apart by the widening: a wheelset flanging on the outer rail lies the flangeway plus
+    // the whole widening off the inner rail's centred position — on 1520 mm track with 10 mm of
+    // widening 10 + 10 mm with new wheels, and 9 mm more with flanges worn to Sd's limit.
+    o.lateralRange = 30e-3;
+    o.lateralNodes = 601;
     o.yawNodes = {0.0, 0.005, 0.010, 0.020, 0.040};
     return o;
 }
@@ -177,12 +179,14 @@ std::optional<std::string> WheelsetTrackContact::climbing(const WheelsetTrackGeo
         const int k = static_cast<int>(side);
         const double pose = g.railPose[k].y, across = g.contact[k].pose.y;
         const double y = std::abs(across) > std::abs(pose) ? across : pose;
-        // Displaced to the left (y > 0) the left wheel rides up its rail, to the right the right.
-        const bool up = y > table_.lateralMax() - margin, down = y < table_.lateralMin() + margin;
-        if (up || down)
-            return "the " + std::string(toString(up ? Side::Left : Side::Right)) + " wheel is climbing its rail at station " +
-                   std::to_string(g.placement.s) + " m (" + mm(y) + " off the " + toString(side) +
-                   " rail's centred position; the contact table ends at " + mm(up ? table_.lateralMax() : table_.lateralMin()) + ")";
+        // A wheel rides up its rail when displaced towards it: the left wheel at y > 0, the right
+        // one at y < 0 (the other way it runs out onto its tread, where the table ends first for
+        // the other wheel).
+        const double end = side == Side::Left ? table_.lateralMax() : table_.lateralMin();
+        if (std::abs(y) > std::abs(end) - margin && y * end > 0.0)
+            return "the " + std::string(toString(side)) + " wheel is climbing its rail at station " +
+                   std::to_string(g.placement.s) + " m (" + mm(y) + " off its rail's centred position; the contact table ends at " +
+                   mm(end) + ")";
     }
     return std::nullopt;
 }
