@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "railwear/contact/Error.h"
@@ -60,6 +61,27 @@ TEST(WearDistribution, SmoothingKeepsTheVolume) {
     // A smooth bump is kept: the peak density within 5 % of the bump's (knots 4 mm apart).
     EXPECT_NEAR(d.density(0.075) / (2e-9 / (0.004 * std::sqrt(2.0 * M_PI))), 1.0, 0.05);
     EXPECT_EQ(d.density(0.110), 0.0);  // no wear far from the bumps, not even ringing
+}
+
+TEST(WearDistribution, SurfacesNothingTouchedStayWhereTheyAre) {
+    // Wear booked on the GOST wheel's flank only (arc 40-64 mm), 50 updates: the flange back
+    // (arc < 15 mm, a vertical face) keeps its points exactly. The fit's faint ringing near the
+    // profile's end (1e-5 of the peak) moved them 4 nm here, and µm over thousands of coarse
+    // steps, until the vertical face tipped over and the run stopped as degenerate.
+    const Profile wheel = makeGostWagonWheel();
+    Profile p = wheel;
+    for (int step = 0; step < 50; ++step) {
+        WearHistogram h(p.length(), 1e-3);
+        for (std::size_t i = 0; i < h.bins(); ++i)
+            if (std::abs(h.centre(i) - 0.052) < 0.012)
+                h.add(h.centre(i), 2e-8 * h.width() * std::exp(-0.5 * std::pow((h.centre(i) - 0.052) / 0.003, 2)));
+        const WearDistribution d(h);
+        ASSERT_EQ(d.density(0.002), 0.0);
+        p = wearWheelProfile(p, d, 0.475).profile;
+    }
+    const std::vector<Eigen::Vector2d>& after = p.points();
+    for (std::size_t i = 0; i < wheel.size() && wheel.arcOfPoint(i) < 0.015; ++i)
+        EXPECT_NE(std::find(after.begin(), after.end(), wheel.points()[i]), after.end()) << "point " << i << " moved";
 }
 
 TEST(ProfileWear, WheelLosesTheAccumulatedVolume) {

@@ -54,11 +54,27 @@ WearDistribution::WearDistribution(const WearHistogram& h, double knotSpacing)
     const Eigen::VectorXd c = normal.ldlt().solve(rhs);
     for (int k = 0; k < n; ++k) coefficients_[static_cast<std::size_t>(k)] = c(k);
 
+    // The fit rings faintly (1e-5 of the peak) where nothing was booked, most near the profile's
+    // ends; scaled up over thousands of steps that moves surfaces no wheel or rail touched, and
+    // tips a vertical flange back over. Wear is kept where the spline reaches from booked bins:
+    // two knot intervals on either side of each.
+    reached_.assign(static_cast<std::size_t>(intervals), false);
+    for (std::size_t b = 0; b < h.bins(); ++b) {
+        if (h.volumes()[b] == 0.0) continue;
+        const int i = std::min(static_cast<int>(h.centre(b) / knot_), intervals - 1);
+        for (int k = std::max(0, i - 2); k <= std::min(intervals - 1, i + 2); ++k) reached_[static_cast<std::size_t>(k)] = true;
+    }
     double integral = 0.0;
     const int steps = intervals * kIntegrationSteps;
     const double step = arcLength_ / steps;
-    for (int i = 0; i < steps; ++i) integral += std::max(0.0, spline((i + 0.5) * step)) * step;
+    for (int i = 0; i < steps; ++i) integral += cut((i + 0.5) * step) * step;
     scale_ = integral > 0.0 ? total_ / integral : 0.0;
+}
+
+double WearDistribution::cut(double s) const {
+    const int intervals = static_cast<int>(reached_.size());
+    const int i = std::clamp(static_cast<int>(s / knot_), 0, intervals - 1);
+    return reached_[static_cast<std::size_t>(i)] ? std::max(0.0, spline(s)) : 0.0;
 }
 
 double WearDistribution::spline(double s) const {
@@ -74,7 +90,7 @@ double WearDistribution::spline(double s) const {
 
 double WearDistribution::density(double s) const {
     if (s < 0.0 || s > arcLength_ || scale_ == 0.0) return 0.0;
-    return scale_ * std::max(0.0, spline(s));
+    return scale_ * cut(s);
 }
 
 }  // namespace railwear

@@ -2,8 +2,10 @@
 /// @file
 /// A wear histogram smoothed by a cubic B-spline (reference manual Figure 16.3): the worn volume
 /// per unit arc length w(s)/h [m³/m] as a least-squares fit of the bins' densities on uniform
-/// knots. Where the fit undershoots below zero it is cut to zero (wear never adds material);
-/// the result is scaled so that its integral is the histogram's total volume exactly.
+/// knots. Where the fit undershoots below zero it is cut to zero (wear never adds material), and
+/// it is zero beyond two knot intervals from any bin that booked wear (the fit's faint ringing
+/// would otherwise move surfaces nothing touched); the result is scaled so that its integral is
+/// the histogram's total volume exactly.
 
 #include <vector>
 
@@ -25,9 +27,11 @@ public:
 
 private:
     double spline(double s) const;
+    double cut(double s) const;  // the spline, zero below zero and beyond the booked bins' reach
 
     double arcLength_ = 0.0, knot_ = 0.0, scale_ = 0.0, total_ = 0.0;
     std::vector<double> coefficients_;
+    std::vector<bool> reached_;  // per knot interval: within two intervals of booked wear
 };
 
 }  // namespace railwear
