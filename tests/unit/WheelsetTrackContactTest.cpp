@@ -19,15 +19,21 @@ using namespace railwear;
 
 namespace {
 
-std::shared_ptr<Track> cantedCurve(Irregularities irregularities = {}) {
+// A curve after 10 m of tangent: transitions, a 100 m arc of the radius, cant and widening.
+CurveParameters curve(double radius, double cant, double widening, double transition) {
     CurveParameters c;
     c.leadTangent = 10.0;
-    c.entryTransition = 40.0;
+    c.entryTransition = transition;
     c.arc = 100.0;
-    c.radius = -500.0;
-    c.cant = 0.150;
-    c.exitTransition = 40.0;
-    c.gaugeWidening = 0.004;
+    c.radius = radius;
+    c.cant = cant;
+    c.exitTransition = transition;
+    c.gaugeWidening = widening;
+    return c;
+}
+
+std::shared_ptr<Track> cantedCurve(Irregularities irregularities = {}) {
+    const CurveParameters c = curve(-500.0, 0.150, 0.004, 40.0);
     const Profile rail = make60E1();
     return std::make_shared<Track>(Track{TrackLayout::curves({c}, 250.0),
                                          Rails{rail, rail, {1.435, 0.014, 1.0 / 40}, {}},
@@ -166,14 +172,7 @@ TEST(WheelsetTrackContact, AWheelsetFlangingInAWidenedCurveIsOnTheTable) {
     // right: flanging on the outer (left) rail with 3 mm of flange wear, the wheelset lies
     // 21 mm off the inner rail's centred position. The table must reach it (at ±20 mm the
     // full wheel-wear sample stopped at 12,000 km with a "climbing" wheel that was flanging).
-    CurveParameters c;
-    c.leadTangent = 10.0;
-    c.entryTransition = 50.0;
-    c.arc = 100.0;
-    c.radius = -350.0;
-    c.cant = 0.100;
-    c.exitTransition = 50.0;
-    c.gaugeWidening = 0.010;
+    const CurveParameters c = curve(-350.0, 0.100, 0.010, 50.0);
     const Profile rail = makeR65(), wheel = makeGostWagonWheel();
     const auto track = std::make_shared<Track>(Track{TrackLayout::curves({c}, 250.0),
                                                      Rails{rail, rail, {1.520, 0.013, 1.0 / 20}, {}},
