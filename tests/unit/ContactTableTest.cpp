@@ -218,12 +218,11 @@ TEST(ContactTable, RebuildPicksUpAWornProfile) {
               closest(n, Side::Left).geometry.rollingRadius - 0.3e-3);
 }
 
-TEST(ContactTable, AWornWheelsRowsReachTheFlangeAtYaw) {
-    // A wheel after 3000 km against the synthetic worn R65: next to the tread-flange kink the
-    // rigid search's roll slope is nearly zero. With unlimited Newton steps the roll left for
-    // radians, found no contact, and the rows at yaw 5-10 mrad ended at 8.9 mm.
+// A table of two wheels worn as `file` (tests/data) against the synthetic worn R65 and an R65
+// on 1520 mm track, the dynamics' yaw levels.
+ContactTable wornWheelTable(const std::string& file, double lateralRange) {
     const std::string data = std::string(RAILWEAR_SOURCE_DIR) + "/tests/data/";
-    const Profile worn = loadProfile(data + "gost10791-worn-3000km.prf", ProfileKind::Wheel);
+    const Profile worn = loadProfile(data + file, ProfileKind::Wheel);
     const Profile rail = loadProfile(data + "r65-synthetic-worn.prf", ProfileKind::Rail);
     const Profile fresh = standardProfile("GOST10791");
     WheelsetContactGeometry g(fresh, fresh, rail, makeR65(), WheelsetDimensions{1.440, 0.070, 0.475},
@@ -231,11 +230,30 @@ TEST(ContactTable, AWornWheelsRowsReachTheFlangeAtYaw) {
     g.setWheelProfile(Side::Left, worn);
     g.setWheelProfile(Side::Right, worn);
     ContactTable::Options o;
-    o.lateralRange = 20e-3;
+    o.lateralRange = lateralRange;
+    o.lateralNodes = static_cast<int>(std::lround(lateralRange / 0.1e-3)) * 2 + 1;
     o.yawNodes = {0.0, 0.005, 0.010, 0.020, 0.040};
-    const ContactTable table(g, o);
+    return ContactTable(g, o);
+}
+
+TEST(ContactTable, AWornWheelsRowsReachTheFlangeAtYaw) {
+    // A wheel after 3000 km against the synthetic worn R65: next to the tread-flange kink the
+    // rigid search's roll slope is nearly zero. With unlimited Newton steps the roll left for
+    // radians, found no contact, and the rows at yaw 5-10 mrad ended at 8.9 mm.
+    const ContactTable table = wornWheelTable("gost10791-worn-3000km.prf", 20e-3);
     WheelsetContact c;
     for (double yaw : {0.0, 0.005, 0.007, 0.010})
         for (double y = -15e-3; y <= 15e-3; y += 0.5e-3) EXPECT_TRUE(table.lookup(y, yaw, c)) << "y " << y << " yaw " << yaw;
+}
+
+TEST(ContactTable, AWornFlankKeepsTheRowsAtLargeYaw) {
+    // A wheel after 20,000 km of coarse steps, its flank grooved: at yaw 20 mrad the contact
+    // moves across the wheel while the rigid search has narrowed its sample window, and the
+    // search gave up ("no contact between the left wheel and rail" at 13.2 mm): the 20 and
+    // 40 mrad rows ended at ±13 mm, so look-ups above 10 mrad of yaw did too.
+    const ContactTable table = wornWheelTable("gost10791-worn-20000km-coarse.prf", 30e-3);
+    WheelsetContact c;
+    for (double yaw : {0.015, 0.020, 0.040})
+        for (double y = -25e-3; y <= 25e-3; y += 1e-3) EXPECT_TRUE(table.lookup(y, yaw, c)) << "y " << y << " yaw " << yaw;
 }
 

@@ -105,8 +105,13 @@ WheelsetPose WheelsetContactGeometry::solveRigid(double y, double yaw, std::opti
             const int i = static_cast<int>(s);
             WheelLocus& L = ws.locus[i];
             const detail::SidePose sp = detail::sidePose(pose, s);
-            const int k = detail::computeLocus(wheels_[i], rails_[i], sp, L, window[i].first,
-                                               window[i].second);
+            int k = detail::computeLocus(wheels_[i], rails_[i], sp, L, window[i].first, window[i].second);
+            if (k < 0 && (window[i].first > 0 || window[i].second < wheels_[i].samples().size())) {
+                // The narrowed window lost the contact (it moved across the wheel, as it does
+                // on a worn flank at yaw): search the whole wheel before giving up.
+                window[i] = {0, wheels_[i].samples().size()};
+                k = detail::computeLocus(wheels_[i], rails_[i], sp, L, 0, window[i].second);
+            }
             if (k < 0)
                 throw Error(std::string("no contact between the ") + toString(s) +
                             " wheel and rail at y = " + std::to_string(y * 1e3) + " mm");
