@@ -109,8 +109,7 @@ ContactTable::YawRows ContactTable::yawRows(double yaw) const {
     return r;
 }
 
-std::optional<ContactTable::Cell> ContactTable::cell(double y, double yaw) const {
-    const YawRows r = yawRows(yaw);
+std::optional<ContactTable::Cell> ContactTable::cell(const YawRows& r, double y) const {
     const double u = (y + options_.lateralRange) / lateralStep_;
     if (!(u >= r.first) || u > r.last) return std::nullopt;
     const int i = std::max(0, std::min(static_cast<int>(u), r.last - 1));
@@ -131,43 +130,51 @@ double ContactTable::rollSlope(const Cell& c) const {
     return ((1 - v) * j + v * j1) / lateralStep_;
 }
 
-std::optional<double> ContactTable::alignedLateral(const WheelsetPose& pose, double radius) const {
+std::optional<ContactTable::Cell> ContactTable::alignedCell(const WheelsetPose& pose, double radius) const {
     // F(y') = y' + r·φ_rigid(y') − (y + r·φ) is piecewise linear between the nodes, and
     // increasing wherever dφ_rigid/dy' > −1/r (a rigid roll changes by far less per metre, even
     // on hollow worn wheels): Newton with each cell's own slope is exact in the cell that holds
     // the root. Iterates stay inside the table; the root lies beyond it if F keeps its sign at
     // the end. A wheelset beyond the table itself is off it, whatever its roll.
-    if (!cell(pose.y, pose.yaw)) return std::nullopt;
     const YawRows rows = yawRows(pose.yaw);
+    std::optional<Cell> c = cell(rows, pose.y);
+    if (!c) return std::nullopt;
     const double lower = -options_.lateralRange + rows.first * lateralStep_;
     const double upper = -options_.lateralRange + rows.last * lateralStep_;
     const double target = pose.y + radius * pose.roll;
-    double y = pose.y, best = y, bestResidual = HUGE_VAL;
+    double y = pose.y, bestResidual = HUGE_VAL;
+    Cell best = *c;
     for (int iteration = 0; iteration < kAlignmentIterations; ++iteration) {
-        const Cell c = *cell(y, pose.yaw);
-        const double f = y + radius * blendPose(c, &WheelsetPose::roll) - target;
+        const double f = y + radius * blendPose(*c, &WheelsetPose::roll) - target;
         if (std::abs(f) < std::abs(bestResidual)) {
-            best = y;
+            best = *c;
             bestResidual = f;
         }
-        const double slope = 1.0 + radius * rollSlope(c);
+        const double slope = 1.0 + radius * rollSlope(*c);
         if (std::abs(f) <= kAlignmentTolerance || !(slope > 0.0)) break;
         const double next = std::clamp(y - f / slope, lower, upper);
         if (next == y) return std::nullopt;  // pinned at an end of the table
         y = next;
+        c = cell(rows, y);
+        if (!c) break;  // an end of the table, rounded outwards
     }
     return best;
 }
 
 bool ContactTable::lookupAligned(const WheelsetPose& pose, double radius, WheelsetContact& out) const {
-    const std::optional<double> y = alignedLateral(pose, radius);
-    return y && lookup(*y, pose.yaw, out);
+    const std::optional<Cell> c = alignedCell(pose, radius);
+    if (!c) return false;
+    fill(*c, -options_.lateralRange + (c->i + c->w) * lateralStep_, pose.yaw, out);
+    return true;
 }
 
 bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
-    const std::optional<Cell> found = cell(y, yaw);
-    if (!found) return false;
-    const Cell& c = *found;
+    const std::optional<Cell> c = cell(yawRows(yaw), y);
+    if (c) fill(*c, y, yaw, out);
+    return c.has_value();
+}
+
+void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& out) const {
     const int i = c.i, j = c.rows.j, j1 = c.rows.j1;
     const double w = c.w, v = c.rows.v, vOdd = c.rows.vOdd;
     const double sign = yaw < 0.0 ? -1.0 : 1.0;
@@ -274,7 +281,6 @@ bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
                                   return p.geometry.lateral < q.geometry.lateral;
                               });
     }
-    return true;
 }
 
 Interpenetration penetration(const WheelsetContact& rigid, Side side, int point,

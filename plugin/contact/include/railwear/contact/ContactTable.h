@@ -86,11 +86,13 @@ private:
         double w = 0.0;
     };
     YawRows yawRows(double yaw) const;
-    std::optional<Cell> cell(double y, double yaw) const;
+    std::optional<Cell> cell(const YawRows& rows, double y) const;
     /// A pose field blended over the cell's four nodes, and the rigid roll's slope in y [1/m].
     double blendPose(const Cell& c, double WheelsetPose::*field) const;
     double rollSlope(const Cell& c) const;
-    std::optional<double> alignedLateral(const WheelsetPose& pose, double radius) const;
+    /// The cell of lookupAligned()'s y' (computed once for its yaw rows), and the blend of a cell.
+    std::optional<Cell> alignedCell(const WheelsetPose& pose, double radius) const;
+    void fill(const Cell& c, double y, double yaw, WheelsetContact& out) const;
     /// Lateral mismatch left to penetration()'s first order by lookupAligned() [m], and the
     /// Newton steps allowed (a root is found in one or two cells' steps).
     static constexpr double kAlignmentTolerance = 1e-7;
