@@ -1,6 +1,8 @@
 #include "railwear/wear/WearDepth.h"
 
 #include <cmath>
+#include <optional>
+#include <utility>
 
 namespace railwear {
 namespace {
@@ -36,13 +38,19 @@ std::vector<DepthSample> wearDepth(const Profile& reference, const Profile& worn
         const Eigen::Vector2d p = reference.position(s), n = reference.normal(s);
         // The last point found is the best guess for the next; the arc ratio restarts the march
         // after a gap.
-        auto u = onNormal(worn, p, n, out.empty() ? s * stretch : guess + spacing * stretch);
-        if (!u) u = onNormal(worn, p, n, s * stretch);
-        if (!u) continue;
-        const double depth = (p - worn.position(*u)).dot(n);
-        if (std::abs(depth) > kFarthest) continue;  // another crossing of the normal line
-        guess = *u;
-        out.push_back({s, depth});
+        // A crossing further than kFarthest is another one of the normal line: try the other guess.
+        auto crossing = [&](double start) -> std::optional<std::pair<double, double>> {
+            const auto u = onNormal(worn, p, n, start);
+            if (!u) return std::nullopt;
+            const double depth = (p - worn.position(*u)).dot(n);
+            if (std::abs(depth) > kFarthest) return std::nullopt;
+            return std::make_pair(*u, depth);
+        };
+        auto hit = crossing(out.empty() ? s * stretch : guess + spacing * stretch);
+        if (!hit) hit = crossing(s * stretch);
+        if (!hit) continue;
+        guess = hit->first;
+        out.push_back({s, hit->second});
     }
     return out;
 }
