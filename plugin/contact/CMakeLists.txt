@@ -40,3 +40,8 @@ railwear_numeric_target(railwear_contact)
 # FASTSIM's element step is cloned for AVX-512 (which has FMA) and AVX2 (which has not): without
 # contraction every clone rounds alike, so results do not depend on which one the CPU picks.
 set_source_files_properties(src/FastSim.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The contact locus computes every wheel sample's point branch-free, dividing and taking roots
+# where the result is then discarded (a sample whose normal cannot turn into the cross-section):
+# without trapping math GCC may if-convert that and vectorise the loop. Nothing here reads the
+# floating-point exception flags.
+set_source_files_properties(src/SideSearch.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")

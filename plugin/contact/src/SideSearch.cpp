@@ -130,6 +130,7 @@ int buildSeparation(const ContactPointGeometry& c, Basin basin, const WheelLocus
         }
     };
     const auto& samples = wheel.samples();
+    const auto& arcs = wheel.arcs();
     double ea = toEta(L.y[basin.low], L.z[basin.low]), za = toZeta(L.y[basin.low], L.z[basin.low]);
     for (int i = basin.low; i < basin.high; ++i) {
         const double eb = toEta(L.y[i + 1], L.z[i + 1]), zb = toZeta(L.y[i + 1], L.z[i + 1]);
@@ -138,7 +139,7 @@ int buildSeparation(const ContactPointGeometry& c, Basin basin, const WheelLocus
                 if (zeta < ws.nodeWheel[k]) {
                     ws.nodeWheel[k] = zeta;
                     ws.nodeRadius[k] = lerp(samples[i].radius, samples[i + 1].radius, f);
-                    ws.nodeWheelArc[k] = lerp(samples[i].s, samples[i + 1].s, f);
+                    ws.nodeWheelArc[k] = lerp(arcs[i], arcs[i + 1], f);
                 }
             });
         ea = eb;
@@ -210,7 +211,7 @@ ContactPointGeometry pointGeometry(const WheelLocus& L, int minimum, const Wheel
     g.railVertical = rp.y();
     const Eigen::Vector2d t = rail.tangent(sr);
     g.contactAngle = std::atan2(t.y(), t.x());
-    g.wheelArc = lerp(samples[minimum].s, samples[j].s, f);
+    g.wheelArc = lerp(wheel.arcs()[minimum], wheel.arcs()[j], f);
     const Eigen::Vector2d wp = wheel.profile().position(g.wheelArc);
     g.wheelLateral = wp.x();
     g.wheelVertical = wp.y();
@@ -226,10 +227,56 @@ SidePose sidePose(const WheelsetPose& p, Side side) {
     return {-p.y, p.z, -p.roll, -p.yaw};
 }
 
+namespace {
+
+// The wheel's orientation in the side frame, R = Rz(yaw)·Rx(roll), with what the locus needs.
+struct LocusFrame {
+    double r11, r12, r13, r21, r22, r23, r32, r33;
+    double y, z;       // the wheelset centre
+    double rhsScale;   // sψ cφ
+    double rho;        // |(r11, r13)|
+    double cb, sb;     // β = atan2(−sψ sφ, cψ)
+};
+
+// One locus point per sample in [first, last). Branch-free and on restrict parameters, so that
+// it vectorises. The wheel point (r sinθ, a, −r cosθ) has its normal in the track cross-section
+// when ty·(cψ sinθ − sψ sφ cosθ) = sψ cφ tz, i.e. θ = asin(q) − β; with no yaw θ = 0 for every
+// sample, even a vertical one (ty = 0). Where the normal cannot turn into the cross-section,
+// |q| ≥ 1 (or q is NaN): such a sample gets a finite point at q = 0 and no gap.
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void locusPoints(
+    const WheelSurface::Sample* __restrict w, std::size_t first, std::size_t last,
+    const LocusFrame f, double* __restrict x, double* __restrict y, double* __restrict z,
+    double* __restrict gap) {
+    for (std::size_t i = first; i < last; ++i) {
+        const double ratio = f.rhsScale * w[i].tz / (w[i].ty * f.rho);
+        const double q0 = f.r21 == 0.0 ? 0.0 : ratio;  // r21 = sψ (a double test: it vectorises)
+        const bool turns = std::abs(q0) < 1.0;
+        const double q = turns ? q0 : 0.0, cq = std::sqrt(1.0 - q * q);
+        const double st = q * f.cb - cq * f.sb, ct = cq * f.cb + q * f.sb;
+        const double px = w[i].radius * st, py = w[i].axial, pz = -w[i].radius * ct;
+        x[i] = f.r11 * px + f.r12 * py + f.r13 * pz;
+        y[i] = f.y + f.r21 * px + f.r22 * py + f.r23 * pz;
+        z[i] = f.z + f.r32 * py + f.r33 * pz;
+        gap[i] = turns ? 0.0 : kInf;
+    }
+}
+
+// The vertical gaps of the locus points: +inf where the rail has no surface under one, or where
+// locusPoints found none (restrict and cloned for the gathers of AVX2 and AVX-512).
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void locusGaps(
+    const RailSurface::HeightGrid grid, const double* __restrict heights, std::size_t first, std::size_t last,
+    const double* __restrict y, const double* __restrict z, double* __restrict gap) {
+    for (std::size_t i = first; i < last; ++i) {
+        const double d = z[i] - grid.at(heights, y[i]);
+        gap[i] = d == d ? gap[i] + d : kInf;
+    }
+}
+
+}  // namespace
+
 int computeLocus(const WheelSurface& wheel, const RailSurface& rail, const SidePose& p,
                  WheelLocus& L, std::size_t first, std::size_t last) {
-    const auto& samples = wheel.samples();
-    const std::size_t n = samples.size();
+    const std::size_t n = wheel.samples().size();
     if (L.gap.size() != n) {
         L.x.assign(n, 0.0);
         L.y.assign(n, 0.0);
@@ -238,43 +285,15 @@ int computeLocus(const WheelSurface& wheel, const RailSurface& rail, const SideP
     }
     const double cy = std::cos(p.yaw), sy = std::sin(p.yaw);
     const double cr = std::cos(p.roll), sr = std::sin(p.roll);
-    // R = Rz(yaw)·Rx(roll); the wheel point (r sinθ, a, −r cosθ) has its normal in the
-    // track cross-section when  ty·(cψ sinθ − sψ sφ cosθ) = sψ cφ tz.
-    const double r11 = cy, r12 = -sy * cr, r13 = sy * sr;
-    const double r21 = sy, r22 = cy * cr, r23 = -cy * sr;
-    const double r32 = sr, r33 = cr;
-    const double rho = std::hypot(r11, r13);
-    const double cb = r11 / rho, sb = -r13 / rho;  // β = atan2(−sψ sφ, cψ)
+    LocusFrame f{cy, -sy * cr, sy * sr, sy, cy * cr, -cy * sr, sr, cr, p.y, p.z, sy * cr, 0.0, 0.0, 0.0};
+    f.rho = std::hypot(f.r11, f.r13);
+    f.cb = f.r11 / f.rho;
+    f.sb = -f.r13 / f.rho;
+    locusPoints(wheel.samples().data(), first, last, f, L.x.data(), L.y.data(), L.z.data(), L.gap.data());
+    locusGaps(rail.heightGrid(), rail.heights(), first, last, L.y.data(), L.z.data(), L.gap.data());
     int best = -1;
-    auto keep = [&](std::size_t i, double x, double y, double z) {
-        L.x[i] = x;
-        L.y[i] = y;
-        L.z[i] = z;
-        double zr, s;
-        L.gap[i] = rail.surfaceAt(y, zr, s) ? z - zr : kInf;
+    for (std::size_t i = first; i < last; ++i)
         if (L.gap[i] < kInf && (best < 0 || L.gap[i] < L.gap[best])) best = static_cast<int>(i);
-    };
-    if (sy == 0.0) {  // no yaw: the locus is the lowest line of the wheel, θ = 0
-        for (std::size_t i = first; i < last; ++i) {
-            const auto& w = samples[i];
-            keep(i, 0.0, p.y + r22 * w.axial + sr * w.radius, p.z + r32 * w.axial - r33 * w.radius);
-        }
-        return best;
-    }
-    for (std::size_t i = first; i < last; ++i) {
-        const auto& w = samples[i];
-        const double rhs = sy * cr * w.tz, lhs = w.ty * rho;
-        if (!(std::abs(rhs) < std::abs(lhs))) {
-            L.gap[i] = kInf;
-            continue;
-        }
-        const double q = rhs / lhs, cq = std::sqrt(1.0 - q * q);
-        const double st = q * cb - cq * sb;  // θ = asin(q) − β
-        const double ct = cq * cb + q * sb;
-        const double px = w.radius * st, py = w.axial, pz = -w.radius * ct;
-        keep(i, r11 * px + r12 * py + r13 * pz, p.y + r21 * px + r22 * py + r23 * pz,
-             p.z + r32 * py + r33 * pz);
-    }
     return best;
 }
 

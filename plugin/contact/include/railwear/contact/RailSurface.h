@@ -3,6 +3,8 @@
 /// A rail profile mounted in its side frame (WheelsetGeometry.h), sampled once so that the
 /// surface height at any lateral position is a table lookup.
 
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "railwear/contact/WheelsetGeometry.h"
@@ -33,6 +35,22 @@ public:
         s = arcs_[k] + f * (arcs_[k + 1] - arcs_[k]);
         return z == z;  // NaN marks lateral positions the profile does not cover
     }
+    /// The grid of the surface heights as plain values, for loops over wheel samples: they take
+    /// the heights as a separate restrict pointer (heights()), so that their stores are known not
+    /// to alias them, and the branch-free look-up lets them vectorise.
+    struct HeightGrid {
+        double y0, inverseStep, end;  ///< end: the last node's index
+        /// The height at y as surfaceAt gives it, NaN where the rail has no surface.
+        double at(const double* __restrict heights, double y) const {
+            const double u = (y - y0) * inverseStep;
+            const double v = std::min(u > 0.0 ? u : 0.0, end);  // NaN → 0
+            const int k = std::min(static_cast<int>(v), static_cast<int>(end) - 1);
+            const double z = heights[k] + (v - k) * (heights[k + 1] - heights[k]);
+            return u >= 0.0 && u < end ? z : std::numeric_limits<double>::quiet_NaN();
+        }
+    };
+    HeightGrid heightGrid() const { return {y0_, inverseStep_, static_cast<double>(heights_.size() - 1)}; }
+    const double* heights() const { return heights_.data(); }
     /// Unit tangent of the profile at arc s, in the side frame.
     Eigen::Vector2d tangent(double s) const { return mounting_.rotate(profile_.tangent(s)); }
     double lateralMin() const { return y0_; }
