@@ -123,23 +123,62 @@ struct Evolution {
         return out;
     }
 
+    // For every own table (ownTables()), the first earlier one it equals, or itself: sections
+    // laying the same rails share a table, and so do wheelsets whose profiles are the same.
+    template <class Same>
+    static std::vector<std::size_t> tableSources(std::size_t count, Same&& same) {
+        std::vector<std::size_t> source(count);
+        for (std::size_t n = 0; n < count; ++n) {
+            source[n] = n;
+            for (std::size_t m = 0; m < n && source[n] == n; ++m)
+                if (source[m] == m && same(m, n)) source[n] = m;
+        }
+        return source;
+    }
+    static bool sameWheels(const std::vector<Profile>& profiles, int a, int b) {
+        return profiles[2 * a].points() == profiles[2 * b].points() && profiles[2 * a + 1].points() == profiles[2 * b + 1].points();
+    }
+    // Builds (or rebuilds, with `build`) the tables that are their own source, in parallel, then
+    // hands each the others take from theirs with `share`.
+    template <class Build, class Share>
+    static void buildTables(const std::vector<std::size_t>& source, Build&& build, Share&& share) {
+        std::vector<std::size_t> own;
+        for (std::size_t n = 0; n < source.size(); ++n)
+            if (source[n] == n) own.push_back(n);
+        tbb::parallel_for(std::size_t(0), own.size(), [&](std::size_t m) { build(own[m]); });
+        for (std::size_t n = 0; n < source.size(); ++n)
+            if (source[n] != n) share(n, source[n]);
+    }
+
     void buildContacts() {
         const WheelsetData& w = vehicle.wheelset;
         const WheelsetDimensions dims{w.backToBack, 0.070, w.radius};
         contacts.assign(tracks.size(), std::vector<std::shared_ptr<WheelsetTrackContact>>(wheelsets));
         const auto jobs = ownTables();
-        tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t n) {
-            const auto [i, k] = jobs[n];
-            // Mounted as new, whatever the current wear: a worn profile keeps the new one's mounting.
-            contacts[i][k] = std::make_shared<WheelsetTrackContact>(tracks[i], reference[2 * k], reference[2 * k + 1],
-                                                                     dims, project.contact);
-            if (tabled[2 * k].points() != reference[2 * k].points() ||
-                tabled[2 * k + 1].points() != reference[2 * k + 1].points())
-                contacts[i][k]->setWheelProfiles(tabled[2 * k], tabled[2 * k + 1]);
+        const auto source = tableSources(jobs.size(), [&](std::size_t m, std::size_t n) {
+            const Rails &a = tracks[jobs[m].first]->rails, &b = tracks[jobs[n].first]->rails;
+            return a.left.points() == b.left.points() && a.right.points() == b.right.points() && a.gauge == b.gauge &&
+                   sameWheels(reference, jobs[m].second, jobs[n].second) && sameWheels(tabled, jobs[m].second, jobs[n].second);
         });
+        buildTables(
+            source,
+            [&](std::size_t n) {
+                const auto [i, k] = jobs[n];
+                // Mounted as new, whatever the current wear: a worn profile keeps the new one's mounting.
+                contacts[i][k] = std::make_shared<WheelsetTrackContact>(tracks[i], reference[2 * k], reference[2 * k + 1],
+                                                                         dims, project.contact);
+                if (tabled[2 * k].points() != reference[2 * k].points() ||
+                    tabled[2 * k + 1].points() != reference[2 * k + 1].points())
+                    contacts[i][k]->setWheelProfiles(tabled[2 * k], tabled[2 * k + 1]);
+            },
+            [&](std::size_t n, std::size_t from) {
+                const auto [i, k] = jobs[n];
+                contacts[i][k] = std::make_shared<WheelsetTrackContact>(tracks[i], *contact(jobs[from]));
+            });
         for (auto& c : contacts)
             for (int k = 0; k < wheelsets; ++k) c[k] = c[tableOwner(k)];
     }
+    WheelsetTrackContact* contact(std::pair<std::size_t, int> job) const { return contacts[job.first][job.second].get(); }
 
     // Fresh runs from the start of every configuration with the current profiles.
     void startIteration() {
@@ -252,16 +291,24 @@ struct Evolution {
     std::pair<double, bool> update(const std::vector<WearHistogram>& h, int step) {
         ProfileWearOptions o;
         o.degeneration = project.wear.interruptOnDegeneration ? DegenerationPolicy::Stop : DegenerationPolicy::RollBack;
-        std::vector<std::string> depthRows;
         double deepest = 0.0;
         std::vector<Profile> next = current;
+        std::vector<WornProfile> worn;
         for (std::size_t w = 0; w < current.size(); ++w) {
-            const WornProfile worn = wearWheelProfile(current[w], WearDistribution(h[w]), radiusAtZero[w], o);
-            deepest = std::max(deepest, worn.maxDepth);
-            if (!worn.rolledBack.empty())
+            // Wheels that the symmetries made alike wear alike: the update is the same function
+            // of the same profile, histogram and radius.
+            std::size_t like = 0;
+            while (like < w && !(current[like].points() == current[w].points() && h[like].volumes() == h[w].volumes() &&
+                                 radiusAtZero[like] == radiusAtZero[w]))
+                ++like;
+            worn.push_back(like < w ? worn[like] : wearWheelProfile(current[w], WearDistribution(h[w]), radiusAtZero[w], o));
+        }
+        for (std::size_t w = 0; w < current.size(); ++w) {
+            deepest = std::max(deepest, worn[w].maxDepth);
+            if (!worn[w].rolledBack.empty())
                 log += "step " + std::to_string(step) + ": wheelset " + std::to_string(w / 2 + 1) + " " + sideName(w % 2) +
-                       ": degenerated section rolled back (" + std::to_string(worn.rolledBackVolume * 1e9) + " mm^3)\n";
-            next[w] = worn.profile;
+                       ": degenerated section rolled back (" + std::to_string(worn[w].rolledBackVolume * 1e9) + " mm^3)\n";
+            next[w] = worn[w].profile;
             next[w].setName(reference[w].name());
         }
         current = std::move(next);
@@ -270,10 +317,16 @@ struct Evolution {
         tabled = current;
         drift = 0.0;
         const auto jobs = ownTables();
-        tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t n) {
-            const auto [i, k] = jobs[n];
-            contacts[i][k]->setWheelProfiles(tabled[2 * k], tabled[2 * k + 1]);
+        const auto source = tableSources(jobs.size(), [&](std::size_t m, std::size_t n) {
+            return sameWheels(tabled, jobs[m].second, jobs[n].second) && contact(jobs[m])->sharesRailsWith(*contact(jobs[n]));
         });
+        buildTables(
+            source,
+            [&](std::size_t n) {
+                const int k = jobs[n].second;
+                contact(jobs[n])->setWheelProfiles(tabled[2 * k], tabled[2 * k + 1]);
+            },
+            [&](std::size_t n, std::size_t from) { contact(jobs[n])->setWheelProfilesFrom(*contact(jobs[from])); });
         return {deepest, true};
     }
 

@@ -222,3 +222,61 @@ TEST(WheelsetTrackContact, AWheelAtTheEndOfTheTableIsClimbing) {
     ASSERT_TRUE(left.has_value());
     EXPECT_NE(left->find("left wheel is climbing"), std::string::npos) << *left;
 }
+
+TEST(WheelsetTrackContact, SectionsLayingTheSameRailsShareOneTable) {
+    // A tangent and a canted, widened curve on the same rails: a contact on the curve made from
+    // the tangent's, and worn wheels taken over with their table, give the very look-ups of a
+    // contact that built its own. Other rails are refused.
+    ContactTable::Options o;
+    o.lateralRange = 10e-3;
+    o.lateralNodes = 101;
+    o.yawNodes = {0.0, 0.010};
+    const Profile rail = make60E1(), wheel = makeS1002();
+    const WheelsetDimensions dims{1.360, 0.070, 0.46};
+    const auto curved = cantedCurve();
+    const auto tangent = std::make_shared<Track>(Track{TrackLayout::tangent(250.0), curved->rails, Irregularities{},
+                                                       TrackModel::RigidRails, {}});
+    std::vector<Eigen::Vector2d> pts = wheel.points();
+    for (auto& p : pts)  // the tread 0.3 mm down
+        if (p.x() > -0.030) p.y() += 0.3e-3 * std::min(1.0, (p.x() + 0.030) / 0.01);
+    Profile worn(ProfileKind::Wheel, pts, "worn");
+    worn.setFlangeBack(-0.070);
+
+    WheelsetTrackContact onTangent(tangent, wheel, wheel, dims, ContactModel{}, o);
+    WheelsetTrackContact onCurve(curved, onTangent);
+    WheelsetTrackContact own(curved, wheel, wheel, dims, ContactModel{}, o);
+    auto sameLookups = [&](const WheelsetTrackContact& a, const WheelsetTrackContact& b) {
+        for (double y : {-6e-3, 0.0, 2.5e-3, 7e-3})
+            for (double yaw : {0.0, 4e-3}) {
+                WheelsetContact ca, cb;
+                ASSERT_TRUE(a.table().lookup(y, yaw, ca));
+                ASSERT_TRUE(b.table().lookup(y, yaw, cb));
+                EXPECT_EQ(ca.pose.roll, cb.pose.roll) << "y " << y << " yaw " << yaw;
+                EXPECT_EQ(ca.pose.z, cb.pose.z);
+                for (Side s : {Side::Left, Side::Right}) {
+                    ASSERT_EQ(ca.side(s).count, cb.side(s).count);
+                    for (int k = 0; k < ca.side(s).count; ++k)
+                        EXPECT_EQ(ca.side(s).points[k].geometry.rollingRadius, cb.side(s).points[k].geometry.rollingRadius);
+                }
+            }
+    };
+    sameLookups(onCurve, own);
+    EXPECT_TRUE(onCurve.sharesRailsWith(own));
+
+    onTangent.setWheelProfiles(worn, worn);
+    onCurve.setWheelProfilesFrom(onTangent);
+    own.setWheelProfiles(worn, worn);
+    sameLookups(onCurve, own);
+    WheelsetContact n, w;
+    ASSERT_TRUE(WheelsetTrackContact(curved, wheel, wheel, dims, ContactModel{}, o).table().lookup(0.0, 0.0, n));
+    ASSERT_TRUE(onCurve.table().lookup(0.0, 0.0, w));
+    EXPECT_LT(w.side(Side::Left).points[0].geometry.rollingRadius, n.side(Side::Left).points[0].geometry.rollingRadius - 0.2e-3);
+
+    const auto otherRails = std::make_shared<Track>(Track{TrackLayout::tangent(250.0),
+                                                          Rails{makeR65(), rail, curved->rails.gauge, {}},
+                                                          Irregularities{}, TrackModel::RigidRails, {}});
+    EXPECT_THROW(WheelsetTrackContact(otherRails, onTangent), Error);
+    WheelsetTrackContact onOther(otherRails, wheel, wheel, dims, ContactModel{}, o);
+    EXPECT_FALSE(onOther.sharesRailsWith(onTangent));
+    EXPECT_THROW(onOther.setWheelProfilesFrom(onTangent), Error);
+}

@@ -70,6 +70,28 @@ WheelsetTrackContact::WheelsetTrackContact(std::shared_ptr<const Track> track,
       table_(geometry_, table),
       contact_(model) {}
 
+WheelsetTrackContact::WheelsetTrackContact(std::shared_ptr<const Track> track,
+                                           const WheelsetTrackContact& like)
+    : track_(std::move(track)), geometry_(like.geometry_), table_(like.table_), contact_(like.contact_) {
+    for (Side s : {Side::Left, Side::Right})
+        if (geometry_.rail(s).profile().points() != track_->rails.profile(s).points())
+            throw Error(std::string("a contact table is shared only by sections with the same rails: the ") +
+                        toString(s) + " rail differs");
+    if (!(geometry_.gauge() == track_->rails.gauge))
+        throw Error("a contact table is shared only by sections with the same gauge and rail inclination");
+}
+
+bool WheelsetTrackContact::sharesRailsWith(const WheelsetTrackContact& other) const {
+    return geometry_.sharesRailsWith(other.geometry_) && table_.options() == other.table_.options();
+}
+
+void WheelsetTrackContact::setWheelProfilesFrom(const WheelsetTrackContact& other) {
+    if (!sharesRailsWith(other))
+        throw Error("wheel profiles and their table are taken only from a wheelset on the same rails");
+    geometry_ = other.geometry_;
+    table_ = other.table_;
+}
+
 void WheelsetTrackContact::setWheelProfile(Side side, const Profile& profile) {
     geometry_.setWheelProfile(side, profile);
     table_.rebuild(geometry_);

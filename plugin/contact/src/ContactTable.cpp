@@ -18,6 +18,29 @@ ContactTable::ContactTable(const WheelsetContactGeometry& geometry, Options opti
     rebuild(geometry);
 }
 
+namespace {
+
+// Makes `pool` hold n nodes without growing, with a quarter to spare where it must grow.
+void reserveWithRoom(std::vector<SeparationNode>& pool, std::size_t n) {
+    if (pool.capacity() < n) pool.reserve(n + n / 4);
+}
+
+}  // namespace
+
+ContactTable& ContactTable::operator=(const ContactTable& other) {
+    if (this == &other) return *this;
+    options_ = other.options_;
+    lateralStep_ = other.lateralStep_;
+    separationStep_ = other.separationStep_;
+    absentGap_ = other.absentGap_;
+    first_ = other.first_;
+    last_ = other.last_;
+    nodes_ = other.nodes_;
+    reserveWithRoom(pool_, other.pool_.size());
+    pool_.assign(other.pool_.begin(), other.pool_.end());
+    return *this;
+}
+
 void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
     const int ny = options_.lateralNodes;
     lateralStep_ = 2.0 * options_.lateralRange / (ny - 1);

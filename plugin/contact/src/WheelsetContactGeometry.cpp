@@ -49,6 +49,14 @@ void WheelsetContactGeometry::setRailProfile(Side side, const Profile& profile) 
     r = RailSurface(profile, r.mounting());
 }
 
+bool WheelsetContactGeometry::sharesRailsWith(const WheelsetContactGeometry& other) const {
+    for (int i = 0; i < 2; ++i)
+        if (rails_[i].profile().points() != other.rails_[i].profile().points() ||
+            !(rails_[i].mounting() == other.rails_[i].mounting()) || !(wheels_[i].mounting() == other.wheels_[i].mounting()))
+            return false;
+    return dimensions_ == other.dimensions_ && gauge_ == other.gauge_ && options_ == other.options_;
+}
+
 void WheelsetContactGeometry::prepare(WheelsetContact& out) const {
     const std::size_t needed = 2 * kMaxContactPoints * (options_.separationMaxNodes + 1);
     if (out.storage.size() < needed) out.storage.resize(needed);

@@ -100,6 +100,19 @@ public:
                          const ContactModel& model,
                          const ContactTable::Options& table = defaultTableOptions());
 
+    /// The wheels, table (a copy) and contact model of `like` on another section that lays the
+    /// same rails (profiles, gauge, inclination): one table serves sections that differ only in
+    /// layout, irregularities or friction. @throws Error if the rails differ.
+    WheelsetTrackContact(std::shared_ptr<const Track> track, const WheelsetTrackContact& like);
+
+    /// Whether `other` differs at most in its wheel profiles and track layout: the same rails
+    /// (as in use, after any setRailProfiles), wheel mountings and table options.
+    bool sharesRailsWith(const WheelsetTrackContact& other) const;
+    /// Takes the wheel profiles and the table of `other`, which shares this one's rails: the
+    /// same as setWheelProfiles with other's profiles, with a copy of its table instead of a
+    /// rebuild. @throws Error if the rails differ.
+    void setWheelProfilesFrom(const WheelsetTrackContact& other);
+
     /// Replace a worn profile and rebuild the table (mountings stay those of the new profiles).
     void setWheelProfile(Side side, const Profile& profile);
     /// Both wheels at once, one table rebuild.

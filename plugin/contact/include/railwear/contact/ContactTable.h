@@ -34,13 +34,23 @@ public:
         std::vector<double> yawNodes{0.0};  ///< |yaw| nodes [rad], ascending from 0
         /// Points of neighbouring nodes further apart than this on the rail are different points.
         double matchDistance = 3e-3;
+        bool operator==(const Options& o) const {
+            return lateralRange == o.lateralRange && lateralNodes == o.lateralNodes && yawNodes == o.yawNodes &&
+                   matchDistance == o.matchDistance;
+        }
     };
 
     ContactTable(const WheelsetContactGeometry& geometry, Options options);
     explicit ContactTable(const WheelsetContactGeometry& geometry)
         : ContactTable(geometry, Options{}) {}
 
-    /// Recomputes every node from the geometry's current profiles.
+    ContactTable(const ContactTable&) = default;
+    /// Keeps this table's storage where it is large enough, and leaves room to spare where it is
+    /// not: the separation functions take about 100 MB at the dynamics defaults, and fresh pages
+    /// cost several times their copy (0.3 s against 6 ms on the development machine).
+    ContactTable& operator=(const ContactTable& other);
+
+    /// Recomputes every node from the geometry's current profiles (in the same storage).
     void rebuild(const WheelsetContactGeometry& geometry);
 
     /// Rigid-contact geometry at lateral displacement y and yaw. Returns false outside the

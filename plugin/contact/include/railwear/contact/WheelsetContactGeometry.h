@@ -36,6 +36,11 @@ public:
         double separationStep = 0.1e-3;      ///< η step of separation functions [m]
         double separationMax = 1.0e-3;       ///< separation functions end where h exceeds this [m]
         int separationMaxNodes = 800;
+        bool operator==(const Options& o) const {
+            return wheelSampleSpacing == o.wheelSampleSpacing && candidateGapLimit == o.candidateGapLimit &&
+                   candidateMergeBarrier == o.candidateMergeBarrier && separationStep == o.separationStep &&
+                   separationMax == o.separationMax && separationMaxNodes == o.separationMaxNodes;
+        }
     };
 
     /// Mountings are computed from these (new) profiles and kept when profiles are replaced.
@@ -58,6 +63,11 @@ public:
     const WheelsetDimensions& dimensions() const { return dimensions_; }
     const TrackGauge& gauge() const { return gauge_; }
     const Options& options() const { return options_; }
+
+    /// Whether `other` differs from this geometry at most in its wheel profiles: the same rails
+    /// and rail mountings, wheels mounted alike, the same dimensions, gauge and options. Its
+    /// wheels and what is built from them (a contact table) then stand for this one's.
+    bool sharesRailsWith(const WheelsetContactGeometry& other) const;
 
     /// Contact points (gap < 0 means interpenetration) of both wheels at `pose`.
     void evaluate(const WheelsetPose& pose, WheelsetContact& out, ContactWorkspace& ws) const;

@@ -38,12 +38,18 @@ struct TrackGauge {
     double gauge = 1.435;           ///< distance between the gauge points [m]
     double measuringDepth = 0.014;  ///< gauge points lie within this depth below the rail top [m]
     double inclination = 1.0 / 40;  ///< rail cant towards the track centre, as a slope (1:40)
+    bool operator==(const TrackGauge& o) const {
+        return gauge == o.gauge && measuringDepth == o.measuringDepth && inclination == o.inclination;
+    }
 };
 
 struct WheelsetDimensions {
     double backToBack = 1.360;     ///< distance between the flange backs [m]
     double datumDistance = 0.070;  ///< tread datum (tape circle) from the flange back [m]
     double nominalRadius = 0.460;  ///< rolling radius at the tread datum of the new wheel [m]
+    bool operator==(const WheelsetDimensions& o) const {
+        return backToBack == o.backToBack && datumDistance == o.datumDistance && nominalRadius == o.nominalRadius;
+    }
 };
 
 /// Placement of a rail profile in its side frame: p_side = R(angle)·p + offset. Fixed for the
@@ -53,6 +59,7 @@ struct RailMounting {
     Eigen::Vector2d offset = Eigen::Vector2d::Zero();
     Eigen::Vector2d rotate(const Eigen::Vector2d& v) const;
     Eigen::Vector2d toSide(const Eigen::Vector2d& p) const { return rotate(p) + offset; }
+    bool operator==(const RailMounting& o) const { return angle == o.angle && offset == o.offset; }
 };
 /// Inclines the rail, sets its top at z = 0 and its gauge point (innermost point within the
 /// measuring depth below the top) at y = gauge/2.
@@ -63,6 +70,9 @@ RailMounting mountRail(const Profile& rail, const TrackGauge& gauge);
 struct WheelMounting {
     double axialOffset = 0.0;
     double radiusAtZero = 0.0;
+    bool operator==(const WheelMounting& o) const {
+        return axialOffset == o.axialOffset && radiusAtZero == o.radiusAtZero;
+    }
 };
 /// @throws Error if the profile does not know its flange back.
 WheelMounting mountWheel(const Profile& wheel, const WheelsetDimensions& dimensions);
