@@ -58,9 +58,36 @@ TEST(WearDistribution, SmoothingKeepsTheVolume) {
     for (int i = 0; i < n; ++i) integral += d.density((i + 0.5) * 0.14 / n) * 0.14 / n;
     EXPECT_NEAR(integral / h.total(), 1.0, 1e-5);
     EXPECT_DOUBLE_EQ(d.total(), h.total());
-    // A smooth bump is kept: the peak density within 5 % of the bump's (knots 4 mm apart).
-    EXPECT_NEAR(d.density(0.075) / (2e-9 / (0.004 * std::sqrt(2.0 * M_PI))), 1.0, 0.05);
-    EXPECT_EQ(d.density(0.110), 0.0);  // no wear far from the bumps, not even ringing
+    // A smooth bump is kept, widened by the smoothing kernel: with knots 2 mm apart its standard
+    // deviation is about 1.6 mm, which lowers the peak of a 4 mm bump by the factor
+    // 4/√(4² + 1.6²) = 0.93.
+    const double peak = 2e-9 / (0.004 * std::sqrt(2.0 * M_PI));
+    EXPECT_NEAR(d.density(0.075) / peak, 0.93, 0.01);
+    // Far from the bumps only their own faint tails, no ringing (a least-squares fit rang at
+    // 1e-5 of the peak).
+    EXPECT_LT(d.density(0.110), 1e-12 * peak);
+}
+
+TEST(WearDistribution, ANarrowBandStaysOneHump) {
+    // Two bins' worth of wear (a flange band of the full sample): the smoothed wear rises to one
+    // peak and falls to zero on either side. A least-squares fit rings into negative lobes and
+    // positive ones beyond; with the negative ones cut to zero, every step carved the same
+    // steps into the flank, which after 870 steps of the full sample had grown into an
+    // overhang (a degenerate profile, rolled back at every step).
+    const WearHistogram h = bumps(0.14, {{0.040, 0.0007, 1e-9}});
+    const WearDistribution d(h);
+    double previous = 0.0;
+    bool falling = false;
+    for (double s = 0.020; s < 0.060; s += 0.1e-3) {
+        const double f = d.density(s);
+        ASSERT_GE(f, 0.0) << "at arc " << s;
+        if (f < previous) falling = true;
+        if (falling) {
+            ASSERT_LE(f, previous) << "a second hump at arc " << s * 1e3 << " mm";
+        }
+        previous = f;
+    }
+    EXPECT_TRUE(falling);
 }
 
 TEST(WearDistribution, SurfacesNothingTouchedStayWhereTheyAre) {

@@ -1,7 +1,5 @@
 #include "railwear/wear/WearDistribution.h"
 
-#include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 
@@ -20,13 +18,13 @@ void basis(double u, double w[4]) {
     w[3] = u * u * u / 6.0;
 }
 
-// Fine sampling step for the integral of the cut spline, per knot interval.
+// Fine sampling step for the integral of the spline, per knot interval.
 constexpr int kIntegrationSteps = 64;
 
 }  // namespace
 
 WearDistribution::WearDistribution(const WearHistogram& h, double knotSpacing)
-    : arcLength_(h.arcLength()), knot_(knotSpacing > 0.0 ? knotSpacing : 4.0 * h.width()),
+    : arcLength_(h.arcLength()), knot_(knotSpacing > 0.0 ? knotSpacing : 2.0 * h.width()),
       total_(h.total()) {
     if (knot_ < h.width()) throw Error("B-spline knots must be at least one bin width apart", "", 0, "smoothing");
     const int intervals = static_cast<int>(std::ceil(arcLength_ / knot_));
@@ -34,10 +32,13 @@ WearDistribution::WearDistribution(const WearHistogram& h, double knotSpacing)
     coefficients_.assign(static_cast<std::size_t>(n), 0.0);
     if (total_ == 0.0) return;
 
-    // Least squares on the bins' densities (the basis sums to one, so the fit keeps the sum of
-    // the densities; the cut and the scale below make the integral exact).
-    Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+    // Schoenberg's variation-diminishing approximation: each coefficient is the bins' density
+    // averaged with its basis function as the weight. Unlike a least-squares fit it cannot ring:
+    // it is never negative, zero wherever no booked bin is in reach (a cubic's four intervals),
+    // and it does not carve a step where a fit's undershoot would be cut to zero (a narrow
+    // flange band, fitted and cut at every step, grew a cliff that tipped over after 870
+    // steps of the full sample).
+    std::vector<double> weights(static_cast<std::size_t>(n), 0.0);
     for (std::size_t b = 0; b < h.bins(); ++b) {
         const double x = h.centre(b) / knot_;
         const int i = std::min(static_cast<int>(x), intervals - 1);
@@ -45,36 +46,19 @@ WearDistribution::WearDistribution(const WearHistogram& h, double knotSpacing)
         basis(x - i, w);
         const double d = h.volumes()[b] / h.width();
         for (int r = 0; r < 4; ++r) {
-            rhs(i + r) += w[r] * d;
-            for (int c = 0; c < 4; ++c) normal(i + r, i + c) += w[r] * w[c];
+            coefficients_[static_cast<std::size_t>(i + r)] += w[r] * d;
+            weights[static_cast<std::size_t>(i + r)] += w[r];
         }
     }
-    // A faint ridge keeps functions without data (beyond the profile's ends) at zero.
-    normal.diagonal().array() += 1e-9 * normal.diagonal().maxCoeff();
-    const Eigen::VectorXd c = normal.ldlt().solve(rhs);
-    for (int k = 0; k < n; ++k) coefficients_[static_cast<std::size_t>(k)] = c(k);
+    for (int k = 0; k < n; ++k)
+        if (weights[static_cast<std::size_t>(k)] > 0.0) coefficients_[static_cast<std::size_t>(k)] /= weights[static_cast<std::size_t>(k)];
 
-    // The fit rings faintly (1e-5 of the peak) where nothing was booked, most near the profile's
-    // ends; scaled up over thousands of steps that moves surfaces no wheel or rail touched, and
-    // tips a vertical flange back over. Wear is kept where the spline reaches from booked bins:
-    // two knot intervals on either side of each.
-    reached_.assign(static_cast<std::size_t>(intervals), false);
-    for (std::size_t b = 0; b < h.bins(); ++b) {
-        if (h.volumes()[b] == 0.0) continue;
-        const int i = std::min(static_cast<int>(h.centre(b) / knot_), intervals - 1);
-        for (int k = std::max(0, i - 2); k <= std::min(intervals - 1, i + 2); ++k) reached_[static_cast<std::size_t>(k)] = true;
-    }
+    // The averages keep the volume to the bins' discretisation; the scale makes it exact.
     double integral = 0.0;
     const int steps = intervals * kIntegrationSteps;
     const double step = arcLength_ / steps;
-    for (int i = 0; i < steps; ++i) integral += cut((i + 0.5) * step) * step;
+    for (int i = 0; i < steps; ++i) integral += spline((i + 0.5) * step) * step;
     scale_ = integral > 0.0 ? total_ / integral : 0.0;
-}
-
-double WearDistribution::cut(double s) const {
-    const int intervals = static_cast<int>(reached_.size());
-    const int i = std::clamp(static_cast<int>(s / knot_), 0, intervals - 1);
-    return reached_[static_cast<std::size_t>(i)] ? std::max(0.0, spline(s)) : 0.0;
 }
 
 double WearDistribution::spline(double s) const {
@@ -90,7 +74,7 @@ double WearDistribution::spline(double s) const {
 
 double WearDistribution::density(double s) const {
     if (s < 0.0 || s > arcLength_ || scale_ == 0.0) return 0.0;
-    return scale_ * cut(s);
+    return scale_ * spline(s);
 }
 
 }  // namespace railwear
