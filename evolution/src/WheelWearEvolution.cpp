@@ -123,10 +123,11 @@ struct Evolution {
         return out;
     }
 
-    // For every own table (ownTables()), the first earlier one it equals, or itself: sections
-    // laying the same rails share a table, and so do wheelsets whose profiles are the same.
+    // For every item n < count, the first m ≤ n that is `same` (m, n) among those that are their
+    // own: of tables (ownTables()), sections laying the same rails share one, and so do wheelsets
+    // whose profiles are the same; of wheels, those the symmetries made alike.
     template <class Same>
-    static std::vector<std::size_t> tableSources(std::size_t count, Same&& same) {
+    static std::vector<std::size_t> firstAlike(std::size_t count, Same&& same) {
         std::vector<std::size_t> source(count);
         for (std::size_t n = 0; n < count; ++n) {
             source[n] = n;
@@ -138,8 +139,8 @@ struct Evolution {
     static bool sameWheels(const std::vector<Profile>& profiles, int a, int b) {
         return profiles[2 * a].points() == profiles[2 * b].points() && profiles[2 * a + 1].points() == profiles[2 * b + 1].points();
     }
-    // Builds (or rebuilds, with `build`) the tables that are their own source, in parallel, then
-    // hands each the others take from theirs with `share`.
+    // Builds (or rebuilds) with `build` the tables that are their own source, in parallel, then
+    // gives every other one its source's with `share`.
     template <class Build, class Share>
     static void buildTables(const std::vector<std::size_t>& source, Build&& build, Share&& share) {
         std::vector<std::size_t> own;
@@ -155,7 +156,7 @@ struct Evolution {
         const WheelsetDimensions dims{w.backToBack, 0.070, w.radius};
         contacts.assign(tracks.size(), std::vector<std::shared_ptr<WheelsetTrackContact>>(wheelsets));
         const auto jobs = ownTables();
-        const auto source = tableSources(jobs.size(), [&](std::size_t m, std::size_t n) {
+        const auto source = firstAlike(jobs.size(), [&](std::size_t m, std::size_t n) {
             const Rails &a = tracks[jobs[m].first]->rails, &b = tracks[jobs[n].first]->rails;
             return a.left.points() == b.left.points() && a.right.points() == b.right.points() && a.gauge == b.gauge &&
                    sameWheels(reference, jobs[m].second, jobs[n].second) && sameWheels(tabled, jobs[m].second, jobs[n].second);
@@ -293,16 +294,15 @@ struct Evolution {
         o.degeneration = project.wear.interruptOnDegeneration ? DegenerationPolicy::Stop : DegenerationPolicy::RollBack;
         double deepest = 0.0;
         std::vector<Profile> next = current;
+        // Wheels that the symmetries made alike wear alike: the update is the same function of
+        // the same profile, histogram and radius.
+        const auto like = firstAlike(current.size(), [&](std::size_t m, std::size_t n) {
+            return current[m].points() == current[n].points() && current[m].flangeBack() == current[n].flangeBack() &&
+                   h[m].volumes() == h[n].volumes() && radiusAtZero[m] == radiusAtZero[n];
+        });
         std::vector<WornProfile> worn;
-        for (std::size_t w = 0; w < current.size(); ++w) {
-            // Wheels that the symmetries made alike wear alike: the update is the same function
-            // of the same profile, histogram and radius.
-            std::size_t like = 0;
-            while (like < w && !(current[like].points() == current[w].points() && h[like].volumes() == h[w].volumes() &&
-                                 radiusAtZero[like] == radiusAtZero[w]))
-                ++like;
-            worn.push_back(like < w ? worn[like] : wearWheelProfile(current[w], WearDistribution(h[w]), radiusAtZero[w], o));
-        }
+        for (std::size_t w = 0; w < current.size(); ++w)
+            worn.push_back(like[w] < w ? worn[like[w]] : wearWheelProfile(current[w], WearDistribution(h[w]), radiusAtZero[w], o));
         for (std::size_t w = 0; w < current.size(); ++w) {
             deepest = std::max(deepest, worn[w].maxDepth);
             if (!worn[w].rolledBack.empty())
@@ -317,7 +317,7 @@ struct Evolution {
         tabled = current;
         drift = 0.0;
         const auto jobs = ownTables();
-        const auto source = tableSources(jobs.size(), [&](std::size_t m, std::size_t n) {
+        const auto source = firstAlike(jobs.size(), [&](std::size_t m, std::size_t n) {
             return sameWheels(tabled, jobs[m].second, jobs[n].second) && contact(jobs[m])->sharesRailsWith(*contact(jobs[n]));
         });
         buildTables(

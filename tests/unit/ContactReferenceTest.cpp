@@ -149,7 +149,11 @@ TEST(ContactReference, HertzianCreepCurvesOfContactsFastsim) {
     // FN = 10 kN, μ = 0.3, compared at CONTACT's resolution (0.18 mm elements). CONTACT's
     // curves run up to 2.2 % of μN above ours in partial slip: at ξ = 1e-4 they exceed Kalker's
     // linear theory (0.1886 against 0.1848 μN), which ours meets within 0.1 % (ContactMechanics
-    // tests) and stays below with the onset of slip (0.1826). Tolerance 2.5 % of μN.
+    // tests) and stays below with the onset of slip (0.1826). The excess is CONTACT's grid:
+    // its implicit-Euler march gives the first element of a row a whole 0.2 mm of displacement
+    // (m_solvpt.f90, modif_fastsim), as if each row's leading edge lay half an element ahead;
+    // summed over its 44 × 44 grid that is 3.9 % more force than the continuum in full
+    // adhesion. Tolerance 2.5 % of μN.
     const FastSim fastsim(benchmarkSteel(), FlexibilityModel::ContactBlend);
     ContactPatch p;
     const double n = 1e4;

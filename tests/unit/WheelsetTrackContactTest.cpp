@@ -255,8 +255,13 @@ TEST(WheelsetTrackContact, SectionsLayingTheSameRailsShareOneTable) {
                 EXPECT_EQ(ca.pose.z, cb.pose.z);
                 for (Side s : {Side::Left, Side::Right}) {
                     ASSERT_EQ(ca.side(s).count, cb.side(s).count);
-                    for (int k = 0; k < ca.side(s).count; ++k)
-                        EXPECT_EQ(ca.side(s).points[k].geometry.rollingRadius, cb.side(s).points[k].geometry.rollingRadius);
+                    for (int k = 0; k < ca.side(s).count; ++k) {
+                        const ContactPoint &pa = ca.side(s).points[k], &pb = cb.side(s).points[k];
+                        EXPECT_EQ(pa.geometry.rollingRadius, pb.geometry.rollingRadius);
+                        // The separation functions come along.
+                        for (double eta : {-2e-3, 0.0, 1.5e-3})
+                            EXPECT_EQ(pa.separation.separation(eta), pb.separation.separation(eta));
+                    }
                 }
             }
     };
@@ -276,6 +281,10 @@ TEST(WheelsetTrackContact, SectionsLayingTheSameRailsShareOneTable) {
                                                           Rails{makeR65(), rail, curved->rails.gauge, {}},
                                                           Irregularities{}, TrackModel::RigidRails, {}});
     EXPECT_THROW(WheelsetTrackContact(otherRails, onTangent), Error);
+    const auto otherGauge = std::make_shared<Track>(Track{TrackLayout::tangent(250.0),
+                                                          Rails{rail, rail, {1.440, 0.014, 1.0 / 40}, {}},
+                                                          Irregularities{}, TrackModel::RigidRails, {}});
+    EXPECT_THROW(WheelsetTrackContact(otherGauge, onTangent), Error);
     WheelsetTrackContact onOther(otherRails, wheel, wheel, dims, ContactModel{}, o);
     EXPECT_FALSE(onOther.sharesRailsWith(onTangent));
     EXPECT_THROW(onOther.setWheelProfilesFrom(onTangent), Error);

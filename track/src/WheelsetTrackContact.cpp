@@ -73,12 +73,16 @@ WheelsetTrackContact::WheelsetTrackContact(std::shared_ptr<const Track> track,
 WheelsetTrackContact::WheelsetTrackContact(std::shared_ptr<const Track> track,
                                            const WheelsetTrackContact& like)
     : track_(std::move(track)), geometry_(like.geometry_), table_(like.table_), contact_(like.contact_) {
-    for (Side s : {Side::Left, Side::Right})
-        if (geometry_.rail(s).profile().points() != track_->rails.profile(s).points())
-            throw Error(std::string("a contact table is shared only by sections with the same rails: the ") +
-                        toString(s) + " rail differs");
     if (!(geometry_.gauge() == track_->rails.gauge))
         throw Error("a contact table is shared only by sections with the same gauge and rail inclination");
+    for (Side s : {Side::Left, Side::Right}) {
+        const Profile& rail = track_->rails.profile(s);
+        // The mounting too: worn rails put in with setRailProfiles keep the new rails' mounting.
+        if (geometry_.rail(s).profile().points() != rail.points() ||
+            !(geometry_.rail(s).mounting() == mountRail(rail, track_->rails.gauge)))
+            throw Error(std::string("a contact table is shared only by sections with the same rails: the ") +
+                        toString(s) + " rail differs");
+    }
 }
 
 bool WheelsetTrackContact::sharesRailsWith(const WheelsetTrackContact& other) const {
@@ -87,7 +91,8 @@ bool WheelsetTrackContact::sharesRailsWith(const WheelsetTrackContact& other) co
 
 void WheelsetTrackContact::setWheelProfilesFrom(const WheelsetTrackContact& other) {
     if (!sharesRailsWith(other))
-        throw Error("wheel profiles and their table are taken only from a wheelset on the same rails");
+        throw Error("wheel profiles and their table are taken only from a wheelset with the same rails, wheel "
+                    "mountings, dimensions, gauge and table options");
     geometry_ = other.geometry_;
     table_ = other.table_;
 }

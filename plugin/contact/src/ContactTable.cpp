@@ -20,9 +20,12 @@ ContactTable::ContactTable(const WheelsetContactGeometry& geometry, Options opti
 
 namespace {
 
-// Makes `pool` hold n nodes without growing, with a quarter to spare where it must grow.
+// Makes `pool` (whose nodes are about to be replaced) hold n nodes without growing, with a
+// quarter to spare where it must grow.
 void reserveWithRoom(std::vector<SeparationNode>& pool, std::size_t n) {
-    if (pool.capacity() < n) pool.reserve(n + n / 4);
+    if (pool.capacity() >= n) return;
+    pool.clear();  // nothing to carry over into the new storage
+    pool.reserve(n + n / 4);
 }
 
 }  // namespace

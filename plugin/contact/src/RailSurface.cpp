@@ -25,7 +25,9 @@ RailSurface::RailSurface(Profile profile, const RailMounting& mounting)
     // Upper envelope on a uniform lateral grid: each segment raises the nodes it spans.
     y0_ = yMin;
     inverseStep_ = 1.0 / kGridStep;
-    const auto nodes = static_cast<std::size_t>(std::floor((yMax - yMin) / kGridStep)) + 1;
+    // At least two nodes, so that every look-up has a node on either side (a rail narrower than
+    // one grid step ends in a NaN node).
+    const auto nodes = std::max<std::size_t>(2, static_cast<std::size_t>(std::floor((yMax - yMin) / kGridStep)) + 1);
     heights_.assign(nodes, std::numeric_limits<double>::quiet_NaN());
     arcs_.assign(nodes, 0.0);
     for (int i = 0; i + 1 < n; ++i) {

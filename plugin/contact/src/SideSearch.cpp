@@ -285,10 +285,8 @@ int computeLocus(const WheelSurface& wheel, const RailSurface& rail, const SideP
     }
     const double cy = std::cos(p.yaw), sy = std::sin(p.yaw);
     const double cr = std::cos(p.roll), sr = std::sin(p.roll);
-    LocusFrame f{cy, -sy * cr, sy * sr, sy, cy * cr, -cy * sr, sr, cr, p.y, p.z, sy * cr, 0.0, 0.0, 0.0};
-    f.rho = std::hypot(f.r11, f.r13);
-    f.cb = f.r11 / f.rho;
-    f.sb = -f.r13 / f.rho;
+    const double rho = std::hypot(cy, sy * sr);
+    const LocusFrame f{cy, -sy * cr, sy * sr, sy, cy * cr, -cy * sr, sr, cr, p.y, p.z, sy * cr, rho, cy / rho, -sy * sr / rho};
     locusPoints(wheel.samples().data(), first, last, f, L.x.data(), L.y.data(), L.z.data(), L.gap.data());
     locusGaps(rail.heightGrid(), rail.heights(), first, last, L.y.data(), L.z.data(), L.gap.data());
     int best = -1;

@@ -53,7 +53,7 @@ WheelsetPose poseRelativeTo(const Frame& frame, const Eigen::Matrix3d& rotation,
 /// The position-level contact state of a wheelset: for each side the pose relative to that
 /// side's (displaced) rail and the contact points there. Holds no heap memory of its own, so it
 /// can be copied into a Simbody cache entry; its separation views point into the contact
-/// table and stay valid until the table is rebuilt.
+/// table and stay valid until the table is rebuilt or replaced (setWheelProfilesFrom).
 struct WheelsetTrackGeometry {
     TrackPlacement placement;
     std::array<WheelsetPose, 2> railPose;       ///< pose relative to the rail of each side
@@ -105,8 +105,9 @@ public:
     /// layout, irregularities or friction. @throws Error if the rails differ.
     WheelsetTrackContact(std::shared_ptr<const Track> track, const WheelsetTrackContact& like);
 
-    /// Whether `other` differs at most in its wheel profiles and track layout: the same rails
-    /// (as in use, after any setRailProfiles), wheel mountings and table options.
+    /// Whether `other` has the same table for the same wheels: the same rails (as in use, after
+    /// any setRailProfiles) and rail mountings, wheel mountings, dimensions, gauge and table
+    /// options. Layout, irregularities, friction and the contact model do not enter a table.
     bool sharesRailsWith(const WheelsetTrackContact& other) const;
     /// Takes the wheel profiles and the table of `other`, which shares this one's rails: the
     /// same as setWheelProfiles with other's profiles, with a copy of its table instead of a

@@ -45,9 +45,12 @@ public:
         : ContactTable(geometry, Options{}) {}
 
     ContactTable(const ContactTable&) = default;
-    /// Keeps this table's storage where it is large enough, and leaves room to spare where it is
-    /// not: the separation functions take about 100 MB at the dynamics defaults, and fresh pages
-    /// cost several times their copy (0.3 s against 6 ms on the development machine).
+    ContactTable(ContactTable&&) noexcept = default;
+    ContactTable& operator=(ContactTable&&) noexcept = default;
+    /// Where this table's storage must grow for the copy, grows it with a quarter to spare: the
+    /// separation functions take about 100 MB at the dynamics defaults, fresh pages cost several
+    /// times their copy (0.3 s against 6 ms on the development machine), and tables copied from
+    /// one another again and again differ a little in size.
     ContactTable& operator=(const ContactTable& other);
 
     /// Recomputes every node from the geometry's current profiles (in the same storage).

@@ -37,9 +37,11 @@ public:
     }
     /// The grid of the surface heights as plain values, for loops over wheel samples: they take
     /// the heights as a separate restrict pointer (heights()), so that their stores are known not
-    /// to alias them, and the branch-free look-up lets them vectorise.
+    /// to alias them, and the branch-free look-up lets them vectorise. Always two nodes or more.
     struct HeightGrid {
-        double y0, inverseStep, end;  ///< end: the last node's index
+        double y0;           ///< lateral position of node 0 [m]
+        double inverseStep;  ///< nodes per metre [1/m]
+        double end;          ///< the last node's index
         /// The height at y as surfaceAt gives it, NaN where the rail has no surface.
         double at(const double* __restrict heights, double y) const {
             const double u = (y - y0) * inverseStep;
@@ -49,7 +51,9 @@ public:
             return u >= 0.0 && u < end ? z : std::numeric_limits<double>::quiet_NaN();
         }
     };
+    /// The grid of heights() (see HeightGrid).
     HeightGrid heightGrid() const { return {y0_, inverseStep_, static_cast<double>(heights_.size() - 1)}; }
+    /// The surface height at each grid node, NaN where the rail has none [m].
     const double* heights() const { return heights_.data(); }
     /// Unit tangent of the profile at arc s, in the side frame.
     Eigen::Vector2d tangent(double s) const { return mounting_.rotate(profile_.tangent(s)); }
