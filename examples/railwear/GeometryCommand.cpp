@@ -22,7 +22,7 @@ constexpr const char* kHelp =
     "                         [--gauge-depth 14] [--back-to-back 1360] [--radius 460]\n"
     "                         [--flange-back MM] [--y 0:0.5:10] [--yaw MRAD] [--roll RAD]\n"
     "Prints one CSV row per lateral displacement and contact point (lengths in mm).\n"
-    "Standard profiles: S1002, GOST10791 (wheels), 60E1/UIC60, R65 (rails).\n"
+    "Standard profiles: S1002, GOST10791 (wheels), 60E1, UIC60, R65 (rails).\n"
     "The equivalent conicity at 3 mm amplitude (EN 15302 harmonic linearisation) goes to stderr.\n";
 
 }  // namespace

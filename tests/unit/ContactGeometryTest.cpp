@@ -175,28 +175,38 @@ TEST(ContactGeometry, ManchesterBenchmarkContactPositionsMatchContact) {
     }
 }
 
-TEST(ContactGeometry, GeneratedS1002On60E1MatchesTheBenchmarkFiles) {
+TEST(ContactGeometry, GeneratedProfilesMatchTheBenchmarkFiles) {
     RAILWEAR_REQUIRE_SHARED(wheelFile, "contact-profiles/MBench_S1002_v3.prw");
     RAILWEAR_REQUIRE_SHARED(railFile, "contact-profiles/MBench_UIC60_v3.prr");
     const Profile wf = readProfile(wheelFile), rf = readProfile(railFile);
-    const Profile wg = makeS1002(), rg = make60E1();
+    const Profile wg = makeS1002();
     const WheelsetDimensions dims{1.360, 0.070, 0.46};
     const TrackGauge canted{1.435, 0.014, 0.0}, inclined{1.435, 0.014, 1.0 / 40};
     const WheelsetContactGeometry files(wf, wf, rf, rf, dims, canted);
     const WheelsetContactGeometry fileRailGeneratedWheel(wg, wg, rf, rf, dims, canted);
-    const WheelsetContactGeometry generated(wg, wg, rg, rg, dims, inclined);
+    const Profile uic60 = makeUic60(), en60E1 = make60E1();
+    const WheelsetContactGeometry generated(wg, wg, uic60, uic60, dims, inclined);
+    const WheelsetContactGeometry on60E1(wg, wg, en60E1, en60E1, dims, inclined);
     ContactWorkspace ws;
     WheelsetContact c;
     auto deltaR = [&](const WheelsetContactGeometry& g, double y) {
         return wheelsetFunctions(g, y, ws, c).rollingRadiusDifference;
     };
-    for (double y = 0.0; y <= 6.0e-3 + 1e-9; y += 0.5e-3) {
+    double worst = 0.0, worst60E1 = 0.0;
+    for (double y = 0.0; y <= 6.0e-3 + 1e-9; y += 0.25e-3) {
+        const double reference = deltaR(files, y);
         // The S1002 definition and the benchmark's S1002 file are the same wheel.
-        EXPECT_NEAR(deltaR(fileRailGeneratedWheel, y), deltaR(files, y), 1e-6) << "y = " << y * 1e3;
-        // EN 13674-1 60E1 and the benchmark's "UIC60 v3" differ by up to 39 µm in the R80
-        // shoulder (side frame, both placed by the same gauge rule; best-fit cant 1:40), which
-        // moves the right wheel's contact where it runs over the shoulder (4-5 mm).
+        EXPECT_NEAR(deltaR(fileRailGeneratedWheel, y), reference, 1e-6) << "y = " << y * 1e3;
+        // The generated S1002 and UIC60 against both files: the 0.05 mm, met by far.
+        EXPECT_NEAR(deltaR(generated, y), reference, 0.005e-3) << "y = " << y * 1e3;
+        worst = std::max(worst, std::abs(deltaR(generated, y) - reference));
+        // EN 13674-1 60E1 is another drawing: its R300 crown ends 0.27 mm sooner, its shoulders
+        // lie up to 40 µm lower, which moves the right wheel's contact where it runs over the
+        // shoulder (4-5 mm).
         const double tolerance = y <= 4.0e-3 + 1e-9 ? 0.05e-3 : 0.08e-3;
-        EXPECT_NEAR(deltaR(generated, y), deltaR(files, y), tolerance) << "y = " << y * 1e3;
+        EXPECT_NEAR(deltaR(on60E1, y), reference, tolerance) << "y = " << y * 1e3;
+        worst60E1 = std::max(worst60E1, std::abs(deltaR(on60E1, y) - reference));
     }
+    std::printf("largest delta-r difference to the benchmark files: UIC60 %.4f mm, 60E1 %.4f mm\n", worst * 1e3,
+                worst60E1 * 1e3);
 }

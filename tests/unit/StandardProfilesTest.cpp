@@ -67,6 +67,19 @@ TEST(Rail60E1, HeadWidthAndGaugePoint) {
     EXPECT_NEAR(crossing(r, -14.0, 30.0, 36.5), 35.98, 0.02);
 }
 
+TEST(RailUic60, TheBenchmarkFilesChainBesides60E1) {
+    // The UIC 60 of the common point files: R300 to ±10.5 mm, R80 (centre at ±7.7 mm, 80.135 mm
+    // down, the file's fitted arcs) to ±25.988 mm, the R13 meeting the 1:20 side at ±36.0 mm.
+    const Profile u = makeUic60(), e = make60E1();
+    for (double y : {0.0, 5.0, 10.0}) EXPECT_NEAR(heightMm(u, y), heightMm(e, y), 1e-6) << "y = " << y;
+    EXPECT_NEAR(heightMm(u, 10.4), -300.0 + std::sqrt(300.0 * 300.0 - 10.4 * 10.4), 1e-4);
+    const double cx = 7.7, cz = -80.1348;  // from the benchmark file
+    EXPECT_NEAR(heightMm(u, 20.0), cz + std::sqrt(80.0 * 80.0 - (20.0 - cx) * (20.0 - cx)), 2e-3);
+    EXPECT_NEAR(2.0 * crossing(u, -14.3, 30.0, 36.2), 72.0, 0.05);
+    // On the shoulder it stands about 39 µm above 60E1.
+    EXPECT_NEAR(heightMm(u, 26.0) - heightMm(e, 26.0), 0.039, 0.004);
+}
+
 TEST(RailR65, ChainMeetsTheStandardsConstructionPoints) {
     const Profile r = makeR65();
     // Crown heights (R500 / R80 / R15) from the solved construction.
@@ -98,7 +111,8 @@ TEST(GostWagonWheel, FlangeHeightAndThicknessHoldByConstruction) {
 }
 
 TEST(StandardProfiles, LookupByName) {
-    EXPECT_EQ(standardProfile("UIC60").name(), "60E1");
+    EXPECT_EQ(standardProfile("60E1").name(), "60E1");
+    EXPECT_EQ(standardProfile("UIC60").name(), "UIC60");
     EXPECT_THROW(standardProfile("S1003"), Error);
     EXPECT_THROW(loadProfile("S1002", ProfileKind::Rail), Error);
 }

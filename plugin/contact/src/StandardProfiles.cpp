@@ -11,7 +11,8 @@ std::vector<std::string> standardProfileNames() { return {"S1002", "60E1", "UIC6
 
 Profile standardProfile(const std::string& name) {
     if (name == "S1002") return makeS1002();
-    if (name == "60E1" || name == "UIC60") return make60E1();
+    if (name == "60E1") return make60E1();
+    if (name == "UIC60") return makeUic60();
     if (name == "R65") return makeR65();
     if (name == "GOST10791") return makeGostWagonWheel();
     std::string known;

@@ -7,7 +7,11 @@
 /// themselves are in metres (Profile.h).
 ///
 /// - S1002 (EN 13715 / UIC 510-2): the piecewise polynomial and arc definition, sections A-H.
-/// - 60E1 (EN 13674-1, ex UIC60): crown R300, R80, R13, 1:20 side, R3 corner, 1:2.75 underside.
+/// - 60E1 (EN 13674-1): crown R300 to ±10.228, R80 to ±26.0265, R13, 1:20 side, R3 corner,
+///   1:2.75 underside.
+/// - UIC60 as the common point files draw it (the Manchester benchmark's "UIC60 v3", the
+///   Kik-Piotrowski reference code's uic60i00): the same chain with R300 to ±10.5 and R80 to
+///   ±25.988, up to 40 µm above 60E1 on the shoulders (a different drawing, not a tolerance).
 /// - R65 (GOST R 51685-2013 amended / 2022, App. Г): crown R500, R80, R15, 1:20 side, R5 corner,
 ///   1:4 underside (construction constants A = 20.0328, B = 49.0859 mm).
 /// - GOST 10791-2011 freight-wagon wheel: see GostWagonWheelParameters; several of its
@@ -23,6 +27,7 @@ namespace railwear {
 
 Profile makeS1002();
 Profile make60E1();
+Profile makeUic60();
 Profile makeR65();
 
 /// Height F [mm] of the S1002 tread below the tape-circle level at lateral S [mm] (S < 0
@@ -55,7 +60,7 @@ struct GostWagonWheelParameters {
 };
 Profile makeGostWagonWheel(const GostWagonWheelParameters& parameters = {});
 
-/// Names accepted by standardProfile(): S1002, 60E1 (alias UIC60), R65, GOST10791.
+/// Names accepted by standardProfile(): S1002, 60E1, UIC60, R65, GOST10791.
 std::vector<std::string> standardProfileNames();
 /// @throws Error for an unknown name.
 Profile standardProfile(const std::string& name);
