@@ -59,6 +59,6 @@ set_tests_properties(cli_params_s1002 PROPERTIES PASS_REGULAR_EXPRESSION
   "^name,value_mm\nSd,32\\.500\nSh,28\\.000\nqR,10\\.794\nSt,32\\.500\n$")
 add_test(NAME cli_params_rail_needs_reference COMMAND ${RW} params 60E1 --rail)
 set_tests_properties(cli_params_rail_needs_reference PROPERTIES WILL_FAIL TRUE)
-add_test(NAME cli_params_rail_against_itself COMMAND ${RW} params 60E1 --rail --reference UIC60)
+add_test(NAME cli_params_rail_against_itself COMMAND ${RW} params 60E1 --rail --reference 60E1)
 set_tests_properties(cli_params_rail_against_itself PROPERTIES PASS_REGULAR_EXPRESSION
   "W1,-?0\\.000\nW2,-?0\\.000\nW3,-?0\\.000\nW4,-?0\\.000")
