@@ -267,8 +267,14 @@ struct Evolution {
             const auto [i, j] = taskIndex[n];
             const WearConfiguration& c = project.configurations[i];
             const double weight = c.weight * c.speeds[j].weight * project.wear.mileage / stepLength(i);
+            // Booked on the tabled profiles, which lag the current ones by micrometres: stretched
+            // onto the current arcs (once a profile's length crosses a bin boundary, the bin
+            // counts differ; the full sample met that at 40,000 km).
             for (int k = 0; k < wheelsets; ++k)
-                for (int m = 0; m < 2; ++m) h[2 * k + m].add(tasks[n]->recorder(k).wheel(static_cast<Side>(m)), weight);
+                for (int m = 0; m < 2; ++m) {
+                    WearHistogram& into = h[2 * k + m];
+                    into.add(tasks[n]->recorder(k).wheel(static_cast<Side>(m)).stretchedTo(into.arcLength()), weight);
+                }
         }
         if (project.wear.symmetricWheels)
             for (int k = 0; k < wheelsets; ++k) average(h[2 * k], h[2 * k + 1]);

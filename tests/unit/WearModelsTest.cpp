@@ -79,6 +79,23 @@ TEST(WearModels, RegistryErrorsNameWhatIsWrong) {
     EXPECT_EQ(wearModelCatalogue().size(), 4u);
 }
 
+TEST(WearHistogram, StretchesOntoAProfileWornLonger) {
+    // Booked on a profile of 159.9996 mm (160 bins of 1 mm), applied to it worn to 160.0004 mm
+    // (161 bins): every volume stays in its bin, the total exactly, the new last bin empty. (The
+    // full wheel-wear sample stopped at 40,000 km on "different binning" before.)
+    WearHistogram h(0.1599996, 1e-3);
+    for (std::size_t i = 0; i < h.bins(); ++i) h.add(h.centre(i), 1e-9 * (1.0 + i % 7));
+    const WearHistogram s = h.stretchedTo(0.1600004);
+    ASSERT_EQ(h.bins(), 160u);
+    ASSERT_EQ(s.bins(), 161u);
+    for (std::size_t i = 0; i < h.bins(); ++i) EXPECT_EQ(s.volumes()[i], h.volumes()[i]) << "bin " << i;
+    EXPECT_EQ(s.volumes().back(), 0.0);
+    EXPECT_DOUBLE_EQ(s.total(), h.total());
+    WearHistogram sum(0.1600004, 1e-3);
+    EXPECT_THROW(sum.add(h, 1.0), Error);
+    EXPECT_NO_THROW(sum.add(s, 1.0));
+}
+
 TEST(WearHistogram, PatchWearIsKvTimesFrictionalWork) {
     ElasticMaterial steel;
     ContactPatch p;

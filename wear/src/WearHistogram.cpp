@@ -49,6 +49,14 @@ void WearHistogram::add(const WearHistogram& other, double weight) {
     for (std::size_t i = 0; i < volumes_.size(); ++i) volumes_[i] += weight * other.volumes_[i];
 }
 
+WearHistogram WearHistogram::stretchedTo(double arcLength) const {
+    WearHistogram out(arcLength, width_);
+    const double stretch = arcLength / arcLength_;
+    for (std::size_t i = 0; i < volumes_.size(); ++i)
+        if (volumes_[i] != 0.0) out.add(centre(i) * stretch, volumes_[i]);
+    return out;
+}
+
 void WearHistogram::scale(double factor) {
     for (double& v : volumes_) v *= factor;
 }

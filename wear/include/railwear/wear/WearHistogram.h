@@ -27,6 +27,11 @@ public:
     double add(const ContactPatch& patch, const WearModel& model, double duration, WornSurface surface);
     /// this += weight × other (same binning).
     void add(const WearHistogram& other, double weight);
+    /// The same volumes on a profile of another arc length, such as the profile a histogram was
+    /// booked on worn since by micrometres (contact tables that lag the profiles): each bin's
+    /// volume goes to the bin that holds its centre stretched in proportion. Keeps the total
+    /// exactly; the bin count follows the new length.
+    WearHistogram stretchedTo(double arcLength) const;
     void scale(double factor);
     void clear();
 
