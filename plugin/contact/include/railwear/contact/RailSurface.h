@@ -27,13 +27,12 @@ public:
     /// Height z of the top surface (the highest profile point) at side-frame lateral y and
     /// the arc coordinate there. Returns false where the rail has no surface.
     bool surfaceAt(double y, double& z, double& s) const {
+        z = heightGrid().at(heights_.data(), y);
+        if (!(z == z)) return false;  // NaN: outside, or a position the profile does not cover
         const double u = (y - y0_) * inverseStep_;
-        if (!(u >= 0.0) || u >= static_cast<double>(heights_.size() - 1)) return false;
-        const auto k = static_cast<std::size_t>(u);
-        const double f = u - static_cast<double>(k);
-        z = heights_[k] + f * (heights_[k + 1] - heights_[k]);
-        s = arcs_[k] + f * (arcs_[k + 1] - arcs_[k]);
-        return z == z;  // NaN marks lateral positions the profile does not cover
+        const int k = static_cast<int>(u);
+        s = arcs_[k] + (u - k) * (arcs_[k + 1] - arcs_[k]);
+        return true;
     }
     /// The grid of the surface heights as plain values, for loops over wheel samples: they take
     /// the heights as a separate restrict pointer (heights()), so that their stores are known not
