@@ -184,6 +184,34 @@ TEST(ContactTable, AlignedLookupFindsPositionsNearTheEndOfTheTable) {
     EXPECT_FALSE(f.table.lookupAligned(pose, 0.46, c));
 }
 
+TEST(ContactTable, AlignedLookupIsExactAndContinuousWhereTheContactJumps) {
+    // Where the rigid contact jumps to the flange (S1002 on 60E1 near y = 6.4 mm) the rigid roll
+    // changes by a large step within a cell. The aligned state must still be the root of
+    // y' + r·φ_rigid(y') = y + r·φ, found wherever it lies in the table and moving continuously
+    // with the pose. Newton with each cell's own slope cycled between two cells there and left
+    // up to 0.35 mm of mismatch in some poses and none in their neighbours (here at y = 7.75 mm,
+    // roll −2 mrad, a jump of 0.11 mm in y' for 2 µm of y): in a worn flange's
+    // two-point contact that switched a wheel's load between 25 and 650 kN.
+    Fixture& f = fixture();
+    const double r = 0.46;
+    for (double roll : {-2e-3, -1e-3, -0.5e-3, 0.5e-3, 1e-3, 2e-3}) {
+        double lastY = NAN;
+        for (double y = 4e-3; y <= 9e-3; y += 2e-6) {
+            const WheelsetPose pose{y, 0.0, roll, 0.0};
+            WheelsetContact c;
+            if (!f.table.lookupAligned(pose, r, c)) {
+                lastY = NAN;
+                continue;
+            }
+            const std::string at = "y = " + std::to_string(1e3 * y) + " mm, roll " + std::to_string(1e3 * roll) + " mrad";
+            ASSERT_NEAR(c.pose.y + r * c.pose.roll, y + r * roll, 1e-9) << at;
+            // F increases at least with slope 1 + r·dφ/dy > 0.5: 2 µm of y moves y' by < 4 µm.
+            if (!std::isnan(lastY)) ASSERT_LT(std::abs(c.pose.y - lastY), 4e-6) << at;
+            lastY = c.pose.y;
+        }
+    }
+}
+
 TEST(ContactTable, OutsideTheRangeIsReported) {
     WheelsetContact c;
     EXPECT_FALSE(fixture().table.lookup(16e-3, 0.0, c));

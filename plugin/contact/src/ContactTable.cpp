@@ -149,42 +149,41 @@ double ContactTable::blendPose(const Cell& c, double WheelsetPose::*field) const
            (1 - c.w) * v * node(c.i, c.rows.j1).pose.*field + c.w * v * node(c.i + 1, c.rows.j1).pose.*field;
 }
 
-double ContactTable::rollSlope(const Cell& c) const {
-    const double v = c.rows.v;
-    const double j = node(c.i + 1, c.rows.j).pose.roll - node(c.i, c.rows.j).pose.roll;
-    const double j1 = node(c.i + 1, c.rows.j1).pose.roll - node(c.i, c.rows.j1).pose.roll;
-    return ((1 - v) * j + v * j1) / lateralStep_;
+double ContactTable::rowRoll(const YawRows& r, int i) const {
+    return (1 - r.v) * node(i, r.j).pose.roll + r.v * node(i, r.j1).pose.roll;
 }
 
 std::optional<ContactTable::Cell> ContactTable::alignedCell(const WheelsetPose& pose, double radius) const {
-    // F(y') = y' + r·φ_rigid(y') − (y + r·φ) is piecewise linear between the nodes, and
+    // F(y') = y' + r·φ_rigid(y') − (y + r·φ) is continuous, linear between the nodes, and
     // increasing wherever dφ_rigid/dy' > −1/r (a rigid roll changes by far less per metre, even
-    // on hollow worn wheels): Newton with each cell's own slope is exact in the cell that holds
-    // the root. Iterates stay inside the table; the root lies beyond it if F keeps its sign at
-    // the end. A wheelset beyond the table itself is off it, whatever its roll.
+    // on hollow worn wheels). One Newton step from y lands near the root; from there the nodes
+    // are walked to where F changes sign, and the root is solved in that cell. Newton alone,
+    // with each cell's own slope, could cycle between two cells of very different slopes (the
+    // rigid contact jumping to the flange) and stop 0.3 mm short of the root in one evaluation
+    // and not in the next: the full sample's worn flange in R350 switched a wheel's load between
+    // 25 and 650 kN across microseconds. The root lies beyond the table if F keeps its sign at
+    // the end; a wheelset beyond the table itself is off it, whatever its roll.
     const YawRows rows = yawRows(pose.yaw);
-    std::optional<Cell> c = cell(rows, pose.y);
-    if (!c) return std::nullopt;
-    const double lower = -options_.lateralRange + rows.first * lateralStep_;
-    const double upper = -options_.lateralRange + rows.last * lateralStep_;
+    const std::optional<Cell> start = cell(rows, pose.y);
+    if (!start) return std::nullopt;
     const double target = pose.y + radius * pose.roll;
-    double y = pose.y, bestResidual = HUGE_VAL;
-    Cell best = *c;
-    for (int iteration = 0; iteration < kAlignmentIterations; ++iteration) {
-        const double f = y + radius * blendPose(*c, &WheelsetPose::roll) - target;
-        if (std::abs(f) < std::abs(bestResidual)) {
-            best = *c;
-            bestResidual = f;
+    auto f = [&](int i) { return -options_.lateralRange + i * lateralStep_ + radius * rowRoll(rows, i) - target; };
+    int i = start->i;
+    double fLo = f(i), fHi = f(i + 1);
+    if (fHi > fLo) {  // Newton's step in the start cell
+        const double u = i - fLo / (fHi - fLo);
+        const int next = static_cast<int>(std::clamp(std::floor(u), double(rows.first), double(rows.last - 1)));
+        if (next != i) {
+            i = next;
+            fLo = f(i);
+            fHi = f(i + 1);
         }
-        const double slope = 1.0 + radius * rollSlope(*c);
-        if (std::abs(f) <= kAlignmentTolerance || !(slope > 0.0)) break;
-        const double next = std::clamp(y - f / slope, lower, upper);
-        if (next == y) return std::nullopt;  // pinned at an end of the table
-        y = next;
-        c = cell(rows, y);
-        if (!c) break;  // an end of the table, rounded outwards
     }
-    return best;
+    for (; fLo > 0.0; fHi = fLo, fLo = f(--i))
+        if (i == rows.first) return std::nullopt;
+    for (; fHi < 0.0; fLo = fHi, fHi = f(++i + 1))
+        if (i + 1 == rows.last) return std::nullopt;
+    return Cell{rows, i, fHi > fLo ? -fLo / (fHi - fLo) : 0.0};
 }
 
 bool ContactTable::lookupAligned(const WheelsetPose& pose, double radius, WheelsetContact& out) const {

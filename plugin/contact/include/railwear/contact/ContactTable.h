@@ -100,16 +100,13 @@ private:
     };
     YawRows yawRows(double yaw) const;
     std::optional<Cell> cell(const YawRows& rows, double y) const;
-    /// A pose field blended over the cell's four nodes, and the rigid roll's slope in y [1/m].
+    /// A pose field blended over the cell's four nodes.
     double blendPose(const Cell& c, double WheelsetPose::*field) const;
-    double rollSlope(const Cell& c) const;
+    /// The rigid roll of yaw rows `r` at lateral node i [rad].
+    double rowRoll(const YawRows& r, int i) const;
     /// The cell of lookupAligned()'s y' (computed once for its yaw rows), and the blend of a cell.
     std::optional<Cell> alignedCell(const WheelsetPose& pose, double radius) const;
     void fill(const Cell& c, double y, double yaw, WheelsetContact& out) const;
-    /// Lateral mismatch left to penetration()'s first order by lookupAligned() [m], and the
-    /// Newton steps allowed (a root is found in one or two cells' steps).
-    static constexpr double kAlignmentTolerance = 1e-7;
-    static constexpr int kAlignmentIterations = 8;
 
     const Node& node(int lateral, int yaw) const {
         return nodes_[static_cast<std::size_t>(yaw) * options_.lateralNodes + lateral];
