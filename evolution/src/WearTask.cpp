@@ -60,9 +60,12 @@ WearTask::WearTask(std::string name, const VehicleDescription& vehicle, std::sha
 
 void WearTask::advanceTo(double station) {
     const double t = (station - start_) / speed_;
+    effort_ = {};
     if (t <= integrator_->getTime()) return;
+    const Effort before{integrator_->getNumStepsTaken(), integrator_->getNumRealizations()};
     try {
         stepper_->stepTo(t);
+        effort_ = {integrator_->getNumStepsTaken() - before.steps, integrator_->getNumRealizations() - before.evaluations};
     } catch (const std::exception& e) {
         const double at = integrator_->getTime();
         char where[96];

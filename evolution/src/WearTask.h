@@ -42,6 +42,11 @@ public:
 
     /// Integrates until the car body reaches station s (at the constant speed).
     void advanceTo(double station);
+    /// What the last advanceTo() cost the integrator: its steps and its evaluations of the system.
+    struct Effort {
+        int steps = 0, evaluations = 0;
+    };
+    Effort lastEffort() const { return effort_; }
     /// Starts the histograms afresh (same profiles).
     void clearWear();
 
@@ -73,6 +78,7 @@ private:
     std::unique_ptr<SimTK::TimeStepper> stepper_;
     std::string name_;
     double speed_, start_;
+    Effort effort_;
 };
 
 }  // namespace railwear::detail

@@ -245,9 +245,9 @@ struct Evolution {
         return project.configurations[i].wearStart + halfLength[i] + k * stepLength(i);
     }
 
-    // Every run's next stretch; returns the slowest run and its wall time [s] (the step's
-    // critical path: the lock-step waits for it).
-    std::pair<std::string, double> runStep(int k) {
+    // Every run's next stretch; returns what the slowest run took, for the log: its name, wall
+    // time and integrator effort (the step's critical path: the lock-step waits for it).
+    std::string runStep(int k) {
         std::vector<double> wall(tasks.size());
         forEachTask([&](std::size_t n) {
             const auto t0 = std::chrono::steady_clock::now();
@@ -255,7 +255,11 @@ struct Evolution {
             wall[n] = seconds(std::chrono::steady_clock::now() - t0);
         });
         const std::size_t slowest = std::max_element(wall.begin(), wall.end()) - wall.begin();
-        return {tasks[slowest]->name(), wall[slowest]};
+        const WearTask::Effort effort = tasks[slowest]->lastEffort();
+        char b[200];
+        std::snprintf(b, sizeof b, "%s, %.2f s, %d integrator steps, %d evaluations", tasks[slowest]->name().c_str(),
+                      wall[slowest], effort.steps, effort.evaluations);
+        return b;
     }
 
     // Eq. 16.11, 16.13–16.15: the weighted, scaled, symmetrised histogram of every wheel.
@@ -532,7 +536,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
         }
         for (int k = (midIteration && it == firstIteration) ? firstStep : 0; k < project.wear.steps; ++k) {
             const auto t0 = std::chrono::steady_clock::now();
-            const auto [slowest, slowestWall] = e.runStep(k);
+            const std::string slowest = e.runStep(k);
             e.writeRcf(global + 1);
             const auto t1 = std::chrono::steady_clock::now();
             const std::vector<Profile> before = e.current;
@@ -549,9 +553,9 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
             const auto t2 = std::chrono::steady_clock::now();
             char b[320];
             std::snprintf(b, sizeof b,
-                          "step %d (iteration %d, wear step %d): largest depth %.4f mm; runs %.2f s (slowest: %s, %.2f s), "
+                          "step %d (iteration %d, wear step %d): largest depth %.4f mm; runs %.2f s (slowest: %s), "
                           "update %.2f s%s\n",
-                          global, it + 1, k + 1, 1e3 * depth, seconds(t1 - t0), slowest.c_str(), slowestWall,
+                          global, it + 1, k + 1, 1e3 * depth, seconds(t1 - t0), slowest.c_str(),
                           seconds(t2 - t1), rebuilt ? " (tables)" : "");
             e.log += b;
             if (saving) {
