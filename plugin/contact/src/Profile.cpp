@@ -149,21 +149,36 @@ std::vector<ProfileIssue> Profile::diagnose(double tolerance) const {
     if (inRun)
         issues.push_back({ProfileIssue::Type::MultiValued, s_[runStart], s_.back(),
                           "multi-valued in y from arc " + mm(s_[runStart]) + " mm to the end"});
-    // Self-intersection, with a bounding-box prefilter.
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        const Eigen::Vector2d &a = points_[i], &b = points_[i + 1];
-        const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
-        for (std::size_t j = i + 2; j + 1 < n; ++j) {
-            const Eigen::Vector2d &c = points_[j], &d = points_[j + 1];
-            if ((c.cwiseMax(d).array() < lo.array()).any() ||
-                (c.cwiseMin(d).array() > hi.array()).any())
+    // Self-intersection: a sweep along y over the segments in the order of their lower ends,
+    // each checked against those still open there. A profile is single-valued in y nearly
+    // everywhere, so few are open at a time; checking all pairs took 3 ms of each wear update.
+    const std::size_t segments = n - 1;
+    auto lowY = [&](std::size_t i) { return std::min(points_[i].x(), points_[i + 1].x()); };
+    auto highY = [&](std::size_t i) { return std::max(points_[i].x(), points_[i + 1].x()); };
+    std::vector<std::size_t> order(segments);
+    for (std::size_t i = 0; i < segments; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return lowY(a) < lowY(b) || (lowY(a) == lowY(b) && a < b);
+    });
+    std::vector<std::size_t> open;
+    std::vector<std::pair<std::size_t, std::size_t>> crossings;
+    for (const std::size_t i : order) {
+        const double y = lowY(i);
+        open.erase(std::remove_if(open.begin(), open.end(), [&](std::size_t j) { return highY(j) < y; }), open.end());
+        for (const std::size_t j : open) {
+            const std::size_t a = std::min(i, j), c = std::max(i, j);
+            if (c < a + 2) continue;  // neighbours share a point
+            const double zLo = std::min(points_[i].y(), points_[i + 1].y()), zHi = std::max(points_[i].y(), points_[i + 1].y());
+            if (std::max(points_[j].y(), points_[j + 1].y()) < zLo || std::min(points_[j].y(), points_[j + 1].y()) > zHi)
                 continue;
-            if (segmentsCross(a, b, c, d))
-                issues.push_back({ProfileIssue::Type::SelfIntersection, s_[i], s_[j + 1],
-                                  "self-intersection between arc " + mm(s_[i]) + " and " +
-                                      mm(s_[j]) + " mm"});
+            if (segmentsCross(points_[a], points_[a + 1], points_[c], points_[c + 1])) crossings.emplace_back(a, c);
         }
+        open.push_back(i);
     }
+    std::sort(crossings.begin(), crossings.end());
+    for (const auto& [i, j] : crossings)
+        issues.push_back({ProfileIssue::Type::SelfIntersection, s_[i], s_[j + 1],
+                          "self-intersection between arc " + mm(s_[i]) + " and " + mm(s_[j]) + " mm"});
     return issues;
 }
 
