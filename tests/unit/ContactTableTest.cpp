@@ -212,6 +212,31 @@ TEST(ContactTable, AlignedLookupIsExactAndContinuousWhereTheContactJumps) {
     }
 }
 
+TEST(ContactTable, LoadsApproachANodeContinuouslyWhereTheContactWandersAcrossAFlatBasin) {
+    // Near the centre S1002's contact on 60E1 jumps 10 mm across the crown between the nodes at
+    // y = 0.2 and 0.3 mm: one basin, almost flat over 18 mm, whose minimum moved. Matched by the
+    // distance of their minima (3 mm) the two nodes' points were two points, each faded in from
+    // far apart where the other node lacked it, so that the load of a wheel pressed 80 µm in
+    // fell by 8 % 0.5 µm before the node (128.4 against 117.9 kN). Matched by the floors of
+    // their basins, they are one. The tread-to-flange band (6.0-6.6 mm), where a flange point
+    // truly appears between two nodes, is left out (ContactTable.h, table kinks).
+    Fixture& f = fixture();
+    for (int n = -100; n <= 100; ++n) {
+        const double y = n * 1e-4;
+        if (std::abs(y) > 6.0e-3 && std::abs(y) < 6.6e-3) continue;
+        double load[2];
+        for (int k = 0; k < 2; ++k) {
+            WheelsetContact rigid;
+            ASSERT_TRUE(f.table.lookup(y - k * 0.5e-6, 0.0, rigid));
+            WheelsetPose pose = rigid.pose;
+            pose.z -= 80e-6;
+            ASSERT_TRUE(f.table.lookupAligned(pose, 0.46, rigid));
+            load[k] = wheelLoads(Side::Left, rigid, pose).normal;
+        }
+        EXPECT_NEAR(load[1] / load[0], 1.0, 0.01) << "node y = " << 1e3 * y << " mm";
+    }
+}
+
 TEST(ContactTable, OutsideTheRangeIsReported) {
     WheelsetContact c;
     EXPECT_FALSE(fixture().table.lookup(16e-3, 0.0, c));

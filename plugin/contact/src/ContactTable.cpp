@@ -86,11 +86,17 @@ void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
                     NodePoint& np = n.points[s][k];
                     np.geometry = p.geometry;
                     np.offset = static_cast<std::uint32_t>(pool_.size());
+                    np.floorLo = np.floorHi = p.geometry.railArc;
                     if (p.separation.sourceCount() == 1) {  // an evaluation has one source
                         const auto& src = p.separation.source(0);
                         pool_.insert(pool_.end(), src.nodes, src.nodes + src.count);
                         np.count = static_cast<std::uint32_t>(src.count);
                         np.origin = src.origin;
+                        for (int q = 0; q < src.count; ++q)
+                            if (src.nodes[q].h <= kBasinDepth) {
+                                np.floorLo = std::min(np.floorLo, src.nodes[q].railArc);
+                                np.floorHi = std::max(np.floorHi, src.nodes[q].railArc);
+                            }
                     }
                 }
             }
@@ -106,6 +112,7 @@ struct Member {
     const SeparationNode* nodes;
     int count;
     double origin;
+    double floorLo, floorHi;
     double weight, oddWeight;
 };
 
@@ -212,10 +219,11 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
                                    {&node(i + 1, j), w * (1 - v), w * (1 - vOdd)},
                                    {&node(i, j1), (1 - w) * v, (1 - w) * vOdd},
                                    {&node(i + 1, j1), w * v, w * vOdd}}};
-    detail::insertionSort(sources.begin(), sources.end(),
-                          [](const Source& p, const Source& q) { return p.weight > q.weight; });
+    // The nodes that weigh, in a fixed order: points are matched the same way across the whole
+    // cell, so the blend changes continuously with the weights.
     int nSources = 0;
-    while (nSources < 4 && (sources[nSources].weight > 0.0 || sources[nSources].oddWeight > 0.0)) ++nSources;
+    for (const Source& source : sources)
+        if (source.weight > 0.0 || source.oddWeight > 0.0) sources[nSources++] = source;
 
     out.pose = {y, blendPose(c, &WheelsetPose::z), blendPose(c, &WheelsetPose::roll), yaw};
     double totalWeight = 0.0;
@@ -229,12 +237,14 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
             for (int p = 0; p < n.count[s]; ++p) {
                 const NodePoint& np = n.points[s][p];
                 int match = -1;
-                double nearest = options_.matchDistance;
+                double nearest = HUGE_VAL;
                 for (int q = 0; q < nIds; ++q) {
                     const Identity& id = ids[q];
                     if (id.members[id.size - 1].source == k) continue;  // one point per node
-                    const double d = std::abs(id.members[0].geometry->railArc - np.geometry.railArc);
-                    if (d < nearest) {
+                    const Member& first = id.members[0];
+                    const bool sameFloor = first.floorLo <= np.floorHi && np.floorLo <= first.floorHi;
+                    const double d = std::abs(first.geometry->railArc - np.geometry.railArc);
+                    if ((d < options_.matchDistance || sameFloor) && d < nearest) {
                         nearest = d;
                         match = q;
                     }
@@ -246,8 +256,8 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
                 }
                 Identity& id = ids[match];
                 id.members[id.size++] = {k, &np.geometry, pool_.data() + np.offset,
-                                         static_cast<int>(np.count), np.origin, sources[k].weight,
-                                         sources[k].oddWeight};
+                                         static_cast<int>(np.count), np.origin, np.floorLo, np.floorHi,
+                                         sources[k].weight, sources[k].oddWeight};
                 id.weight += sources[k].weight;
                 id.oddWeight += sources[k].oddWeight;
             }

@@ -32,7 +32,8 @@ public:
         double lateralRange = 15e-3;      ///< table covers −range ≤ y ≤ range [m]
         int lateralNodes = 401;
         std::vector<double> yawNodes{0.0};  ///< |yaw| nodes [rad], ascending from 0
-        /// Points of neighbouring nodes further apart than this on the rail are different points.
+        /// Points of neighbouring nodes further apart than this on the rail are different points,
+        /// unless the floors of their basins overlap.
         double matchDistance = 3e-3;
         bool operator==(const Options& o) const {
             return lateralRange == o.lateralRange && lateralNodes == o.lateralNodes && yawNodes == o.yawNodes &&
@@ -79,7 +80,13 @@ private:
         std::uint32_t offset = 0;  // into pool_
         std::uint32_t count = 0;
         double origin = 0.0;
+        /// Rail arcs where the separation stays within kBasinDepth of its minimum [m]: on a
+        /// conformal worn tread the minimum wanders millimetres between nodes within this floor.
+        double floorLo = 0.0, floorHi = 0.0;
     };
+    /// Depth of the floor of a basin [m]: points of neighbouring nodes whose floors overlap on
+    /// the rail are one point, however far apart their minima.
+    static constexpr double kBasinDepth = 20e-6;
     struct Node {
         WheelsetPose pose;
         std::array<int, 2> count{};
