@@ -6,6 +6,7 @@ railwear_add_library(railwear_wear wear
   src/ArchardWear.cpp
   src/ControlParameters.cpp
   src/ProfileWear.cpp
+  src/RailAlignment.cpp
   src/SpechtWear.cpp
   src/UsfdWear.cpp
   src/WearDepth.cpp

@@ -9,6 +9,7 @@
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
 #include "railwear/wear/ControlParameters.h"
+#include "railwear/wear/RailAlignment.h"
 
 namespace railwear::cli {
 namespace {
@@ -16,9 +17,11 @@ namespace {
 constexpr const char* kHelp =
     "usage: railwear params PROFILE [--reference PROFILE] (--wheel|--rail)\n"
     "                       [--flange-back MM] [--L1 2] [--L2 70] [--L3 10] [--st-depth 18]\n"
-    "                       [--H 12] [--alpha 45]\n"
+    "                       [--H 12] [--alpha 45] [--align [--align-from 28]]\n"
     "Prints the wear control parameters as CSV, 'name,value_mm': for a wheel Sd, Sh, qR, St\n"
     "(and Tw, dSd, dSt against the reference); for a rail W1, W2, W3, W4 (a reference is needed).\n"
+    "--align: a measured rail is first put onto the reference by the unworn field side of its\n"
+    "head (lateral y >= --align-from mm on the reference); the motion found goes to stderr.\n"
     "PROFILE is a file or a standard name (S1002, GOST10791, 60E1, R65).\n";
 
 void row(const char* name, double metres) { std::printf("%s,%.3f\n", name, 1e3 * metres); }
@@ -54,8 +57,17 @@ int rail(const CommandLine& cl, const std::string& path) {
     RailMeasuringPoints m;
     m.H = 1e-3 * cl.number("H", 1e3 * m.H);
     m.alpha = cl.number("alpha", 45.0) * M_PI / 180.0;
-    const RailControlParameters p = railControlParameters(loadProfile(path, ProfileKind::Rail),
-                                                          loadProfile(*referencePath, ProfileKind::Rail), m);
+    const Profile reference = loadProfile(*referencePath, ProfileKind::Rail);
+    Profile measured = loadProfile(path, ProfileKind::Rail);
+    if (cl.flag("align")) {
+        RailAlignmentOptions o;
+        o.windowFrom = 1e-3 * cl.number("align-from", 1e3 * o.windowFrom);
+        const RailAlignment a = alignRail(measured, reference, o);
+        std::fprintf(stderr, "aligned: turned %.3f mrad, shifted %.3f mm laterally and %.3f mm vertically; %.1f um rms over %d points\n",
+                     1e3 * a.rotation, 1e3 * a.shift.x(), 1e3 * a.shift.y(), 1e6 * a.rms, a.points);
+        measured = aligned(measured, a);
+    }
+    const RailControlParameters p = railControlParameters(measured, reference, m);
     std::printf("name,value_mm\n");
     row("W1", p.W1);
     row("W2", p.W2);
@@ -67,8 +79,8 @@ int rail(const CommandLine& cl, const std::string& path) {
 }  // namespace
 
 int runParams(const std::vector<std::string>& args) {
-    const CommandLine cl(args, {"reference", "flange-back", "L1", "L2", "L3", "st-depth", "H", "alpha"},
-                         {"help", "wheel", "rail"});
+    const CommandLine cl(args, {"reference", "flange-back", "L1", "L2", "L3", "st-depth", "H", "alpha", "align-from"},
+                         {"help", "wheel", "rail", "align"});
     if (cl.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;

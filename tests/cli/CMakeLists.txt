@@ -62,3 +62,6 @@ set_tests_properties(cli_params_rail_needs_reference PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_params_rail_against_itself COMMAND ${RW} params 60E1 --rail --reference 60E1)
 set_tests_properties(cli_params_rail_against_itself PROPERTIES PASS_REGULAR_EXPRESSION
   "W1,-?0\\.000\nW2,-?0\\.000\nW3,-?0\\.000\nW4,-?0\\.000")
+add_test(NAME cli_params_rail_aligned COMMAND ${RW} params 60E1 --rail --reference 60E1 --align)
+set_tests_properties(cli_params_rail_aligned PROPERTIES PASS_REGULAR_EXPRESSION
+  "W1,-?0\\.000\nW2,-?0\\.000\nW3,-?0\\.000\nW4,-?0\\.000")

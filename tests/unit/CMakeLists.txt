@@ -13,6 +13,7 @@ railwear_add_test(test_wheel_rail_force SIMBODY SOURCES WheelRailForceTest.cpp L
 railwear_add_test(test_inertial_rails SIMBODY SOURCES InertialRailsTest.cpp LIBRARIES RailWear::plugin)
 railwear_add_test(test_wheelset_track_contact SOURCES WheelsetTrackContactTest.cpp LIBRARIES RailWear::track)
 railwear_add_test(test_control_parameters SOURCES ControlParametersTest.cpp LIBRARIES RailWear::wear)
+railwear_add_test(test_rail_alignment SOURCES RailAlignmentTest.cpp LIBRARIES RailWear::wear)
 railwear_add_test(test_wear_models SOURCES WearModelsTest.cpp LIBRARIES RailWear::wear)
 railwear_add_test(test_profile_wear SOURCES ProfileWearTest.cpp LIBRARIES RailWear::wear)
 railwear_add_test(test_wear_depth SOURCES WearDepthTest.cpp LIBRARIES RailWear::wear)
