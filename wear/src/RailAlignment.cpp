@@ -1,6 +1,7 @@
 #include "railwear/wear/RailAlignment.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -60,7 +61,7 @@ RailAlignment alignRail(const Profile& measured, const Profile& reference, const
         move();
         // Moving the measured curve by δt and δθ about the pivot moves its point c along the
         // normal n by n·(δt + δθ·perp(c − pivot)); the window point lies e = n·(r − c) from it.
-        Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+        Eigen::Matrix3d lhs = Eigen::Matrix3d::Zero();  // the normal equations of the step
         Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
         double squares = 0.0;
         int used = 0;
@@ -70,14 +71,14 @@ RailAlignment alignRail(const Profile& measured, const Profile& reference, const
             const Eigen::Vector2d arm = c.point - pivot;
             const Eigen::Vector3d J(c.normal.dot(Eigen::Vector2d(-arm.y(), arm.x())), c.normal.x(), c.normal.y());
             const double e = c.normal.dot(r - c.point);
-            normal += J * J.transpose();
+            lhs += J * J.transpose();
             rhs += J * e;
             squares += e * e;
             ++used;
         }
         if (used < 3) break;
         gate = std::max(o.reach, 3.0 * std::sqrt(squares / used));
-        const Eigen::Vector3d step = normal.ldlt().solve(rhs);
+        const Eigen::Vector3d step = lhs.ldlt().solve(rhs);
         // Compose: p ↦ R(δθ)(p − pivot) + pivot + δt after the current motion.
         const Eigen::Matrix2d dR = rotationMatrix(step[0]);
         a.rotation += step[0];
