@@ -206,7 +206,9 @@ TEST(ContactTable, AlignedLookupIsExactAndContinuousWhereTheContactJumps) {
             const std::string at = "y = " + std::to_string(1e3 * y) + " mm, roll " + std::to_string(1e3 * roll) + " mrad";
             ASSERT_NEAR(c.pose.y + r * c.pose.roll, y + r * roll, 1e-9) << at;
             // F increases at least with slope 1 + r·dφ/dy > 0.5: 2 µm of y moves y' by < 4 µm.
-            if (!std::isnan(lastY)) ASSERT_LT(std::abs(c.pose.y - lastY), 4e-6) << at;
+            if (!std::isnan(lastY)) {
+                ASSERT_LT(std::abs(c.pose.y - lastY), 4e-6) << at;
+            }
             lastY = c.pose.y;
         }
     }
