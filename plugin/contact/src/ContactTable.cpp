@@ -230,7 +230,7 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
     for (int k = 0; k < nSources; ++k) totalWeight += sources[k].weight;
     for (int s = 0; s < 2; ++s) {
         // Group the nodes' points into identities by their position on the rail.
-        std::array<Identity, 2 * kMaxContactPoints> ids;
+        std::array<Identity, 4 * kMaxContactPoints> ids;  // four nodes' points, none matched
         int nIds = 0;
         for (int k = 0; k < nSources; ++k) {
             const Node& n = *sources[k].node;
@@ -269,7 +269,7 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
         // geometry to blend.
         while (nIds > 0 && !(ids[nIds - 1].weight > 0.0)) --nIds;
         SideContact& sc = out.sides[s];
-        sc.count = std::min(nIds, kMaxContactPoints);
+        sc.count = std::min(nIds, kMaxSidePoints);
         for (int q = 0; q < sc.count; ++q) {
             const Identity& id = ids[q];
             ContactPointGeometry g{};

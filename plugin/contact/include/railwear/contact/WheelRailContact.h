@@ -54,7 +54,7 @@ ContactKinematics contactKinematics(const WheelsetMotion& motion, Side side,
 
 /// The patches of one evaluation, storage reused between evaluations.
 struct PatchSet {
-    std::array<ContactPatch, 2 * kMaxContactPoints> patches;
+    std::array<ContactPatch, 2 * kMaxSidePoints> patches;
     int count = 0;
 };
 

@@ -141,11 +141,17 @@ struct ContactPoint {
     SeparationView separation;
 };
 
+/// Contact points of one wheel that a search keeps (the lowest basins).
 constexpr int kMaxContactPoints = 4;
+/// Points of one wheel in a contact state: a table blend of four nodes may hold more points than
+/// one node, and keeping only the heaviest would switch a loaded patch off and on where two
+/// points weigh alike (the sample's worn flange in a jump cell: a 69 kN patch, against a
+/// 7 kN one, for 1 µm of motion).
+constexpr int kMaxSidePoints = 2 * kMaxContactPoints;
 
 struct SideContact {
     int count = 0;
-    std::array<ContactPoint, kMaxContactPoints> points;
+    std::array<ContactPoint, kMaxSidePoints> points;
     /// The point with the smallest gap (the one touching at a rigid pose), or -1.
     int closest() const;
 };
