@@ -149,15 +149,12 @@ std::optional<ContactTable::Cell> ContactTable::cell(const YawRows& r, double y)
     return Cell{r, i, u - i};
 }
 
-double ContactTable::blendPose(const Cell& c, double WheelsetPose::*field) const {
-    const double v = c.rows.v;
-    return (1 - c.w) * (1 - v) * node(c.i, c.rows.j).pose.*field +
-           c.w * (1 - v) * node(c.i + 1, c.rows.j).pose.*field +
-           (1 - c.w) * v * node(c.i, c.rows.j1).pose.*field + c.w * v * node(c.i + 1, c.rows.j1).pose.*field;
+double ContactTable::rowPose(const YawRows& r, int i, double WheelsetPose::*field) const {
+    return (1 - r.v) * node(i, r.j).pose.*field + r.v * node(i, r.j1).pose.*field;
 }
 
-double ContactTable::rowRoll(const YawRows& r, int i) const {
-    return (1 - r.v) * node(i, r.j).pose.roll + r.v * node(i, r.j1).pose.roll;
+double ContactTable::blendPose(const Cell& c, double WheelsetPose::*field) const {
+    return (1 - c.w) * rowPose(c.rows, c.i, field) + c.w * rowPose(c.rows, c.i + 1, field);
 }
 
 std::optional<ContactTable::Cell> ContactTable::alignedCell(const WheelsetPose& pose, double radius) const {
@@ -174,7 +171,7 @@ std::optional<ContactTable::Cell> ContactTable::alignedCell(const WheelsetPose& 
     const std::optional<Cell> start = cell(rows, pose.y);
     if (!start) return std::nullopt;
     const double target = pose.y + radius * pose.roll;
-    auto f = [&](int i) { return -options_.lateralRange + i * lateralStep_ + radius * rowRoll(rows, i) - target; };
+    auto f = [&](int i) { return -options_.lateralRange + i * lateralStep_ + radius * rowPose(rows, i, &WheelsetPose::roll) - target; };
     int i = start->i;
     double fLo = f(i), fHi = f(i + 1);
     if (fHi > fLo) {  // Newton's step in the start cell

@@ -107,10 +107,9 @@ private:
     };
     YawRows yawRows(double yaw) const;
     std::optional<Cell> cell(const YawRows& rows, double y) const;
-    /// A pose field blended over the cell's four nodes.
+    /// A pose field of yaw rows `r` at lateral node i, and blended over the cell's four nodes.
+    double rowPose(const YawRows& r, int i, double WheelsetPose::*field) const;
     double blendPose(const Cell& c, double WheelsetPose::*field) const;
-    /// The rigid roll of yaw rows `r` at lateral node i [rad].
-    double rowRoll(const YawRows& r, int i) const;
     /// The cell of lookupAligned()'s y' (computed once for its yaw rows), and the blend of a cell.
     std::optional<Cell> alignedCell(const WheelsetPose& pose, double radius) const;
     void fill(const Cell& c, double y, double yaw, WheelsetContact& out) const;
