@@ -4,8 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <string>
 
+#include "TestData.h"
 #include "railwear/contact/Error.h"
+#include "railwear/contact/ProfileIO.h"
 #include "railwear/contact/StandardProfiles.h"
 #include "railwear/wear/ControlParameters.h"
 
@@ -59,7 +64,42 @@ Profile railHead(double face, double top, double r, const char* name) {
     return Profile(ProfileKind::Rail, pts, name);
 }
 
+// The `Key=Value` lines of a MiniProf file's header.
+std::map<std::string, double> miniProfValues(const std::string& path) {
+    std::map<std::string, double> out;
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line);)
+        if (const auto eq = line.find('='); eq != std::string::npos) {
+            try {
+                out[line.substr(0, eq)] = std::stod(line.substr(eq + 1));
+            } catch (const std::exception&) {  // a text value
+            }
+        }
+    return out;
+}
+
 }  // namespace
+
+// MiniProf computes Sd, Sh and qR itself (EN 15313's reading: datum 70 mm from the flange back,
+// Sd 10 mm above it, qR from 2 mm below the tip) and writes them into its wheel files: a
+// reference nobody here wrote. On three measured wheels ours agree within 0.05 mm; a datum or a
+// measuring height taken 1 mm off would move Sd by about 0.4 mm. Not compared: the right wheel of
+// the test rig (right-wheel-v1-pre-dry.whl), whose header Sh (27.970 mm, as its flange and
+// taper-line diameters) disagrees with its own points by 0.17 mm (27.80 mm between the highest
+// point and the tread at 70 mm), and the older Car*.whl files, whose header values are the same
+// for four different wheels.
+TEST(WheelControlParameters, MeasuredWheelsAgreeWithMiniProfsOwnValues) {
+    for (const char* name : {"whl_left_iter288.whl", "whl_left_iter795.whl", "left-wheel-v1-pre-dry.whl"}) {
+        RAILWEAR_REQUIRE_SHARED(path, std::string("contact-profiles/") + name);
+        const std::map<std::string, double> miniProf = miniProfValues(path);
+        ProfileReadOptions read;
+        read.kind = ProfileKind::Wheel;
+        const WheelControlParameters p = wheelControlParameters(readProfile(path, read));
+        EXPECT_NEAR(1e3 * p.Sd, miniProf.at("Sd"), 0.05) << name;
+        EXPECT_NEAR(1e3 * p.Sh, miniProf.at("Sh"), 0.05) << name;
+        EXPECT_NEAR(1e3 * p.qR, miniProf.at("qR"), 0.05) << name;
+    }
+}
 
 TEST(WheelControlParameters, NewS1002) {
     const WheelControlParameters p = wheelControlParameters(makeS1002());
