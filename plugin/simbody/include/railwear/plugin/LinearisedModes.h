@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// The linearised modes of a multibody system about a state: the eigenvalues of the Jacobian of
+/// the state derivative (q̇, u̇, ż) with respect to the free state variables (q, u, z), by central
+/// differences, and for each mode the mobilities that carry its velocity.
+///
+/// In rail vehicle dynamics this shows two things. The least damped modes: hunting, whose damping
+/// falls with speed (a critical speed where it crosses zero). And the fast real modes of the
+/// wheelsets, where creep forces damp a small inertia (spin against longitudinal creep at
+/// λ = −(2·f11/V)·(1/m + r²/I_y), yaw at −2·f11·b²/(I_z·V), lateral against f22): they bound the
+/// step of an explicit integrator, in inverse proportion to the speed.
+///
+/// Variables: Simbody's own. Prescribed q and u (Motion::Prescribed or Zero, e.g. a TrackFollower)
+/// are not variables. A Free mobilizer's quaternion has four q for three rotations: its norm
+/// direction appears as a mode of eigenvalue zero, as do coordinates the forces do not depend on
+/// (the station along tangent track, the wheels' angle of spin). Eigenvalues in 1/s.
+/// Linearising through contact tables: the central difference is taken over ±1e-7 of each
+/// variable, inside one table cell, where the table is linear.
+
+#include <Simbody.h>
+
+#include <complex>
+#include <vector>
+
+namespace railwear {
+
+/// A mobility's part in a mode: |u_k|² of the eigenvector over Σ|u|² (the mode's velocity).
+struct ModeShare {
+    SimTK::MobilizedBodyIndex body;
+    int mobility = 0;  ///< within the body's mobilizer (Free: ω_x, ω_y, ω_z, v_x, v_y, v_z in Ground)
+    double share = 0.0;
+};
+
+struct LinearisedMode {
+    std::complex<double> eigenvalue;  ///< one of a complex pair (Im ≥ 0) [1/s]
+    std::vector<ModeShare> shape;     ///< mobilities with at least 5 % of the mode, largest first
+    double frequency() const;         ///< damped frequency Im λ / 2π [Hz]
+    double dampingRatio() const;      ///< −Re λ / |λ| (1 for a real decay, < 0 unstable)
+};
+
+/// The modes at `state` (realized or not; it is not changed), by decreasing |λ|.
+std::vector<LinearisedMode> linearisedModes(const SimTK::MultibodySystem& system, const SimTK::State& state);
+
+/// The largest step for which the classical Runge-Kutta-Merson method (the fourth-order
+/// solution, stability polynomial Σ z^k/k! to k = 4 plus z⁵/144) damps a mode of eigenvalue λ:
+/// 3.55/|λ| on the negative real axis, 3.46/|λ| on the imaginary one. Infinite for modes with
+/// Re λ ≥ 0, which no step size damps [s].
+double mersonStableStep(std::complex<double> eigenvalue);
+
+}  // namespace railwear
