@@ -21,6 +21,7 @@ void usage() {
         "  contact    quasi-static wheel-rail contact cases (CSV on stdout)\n"
         "  params     wear control parameters of a wheel or rail profile (CSV on stdout)\n"
         "  simulate   a vehicle running along a track: time histories (CSV) and real-time factor\n"
+        "  modes      the linearised modes of a running vehicle (CSV on stdout)\n"
         "  wheel-wear the wheel profile wear evolution of a project\n"
         "  report     the HTML report of a wheel-wear or rail-wear results directory\n"
         "  rail-wear  the rail profile wear evolution of a project (--dry-run: its experiments)\n"
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
         {"contact", railwear::cli::runContact},
         {"params", railwear::cli::runParams},
         {"simulate", railwear::cli::runSimulate},
+        {"modes", railwear::cli::runModes},
         {"wheel-wear", railwear::cli::runWheelWear},
         {"report", railwear::cli::runReport},
         {"rail-wear", railwear::cli::runRailWear},

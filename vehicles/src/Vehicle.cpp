@@ -42,7 +42,7 @@ Vehicle::Vehicle(RailSystem& system, const VehicleDescription& d, std::shared_pt
     : system_(system), description_(d), track_(std::move(track)), contact_(contact), start_(start), speed_(speed),
       given_(std::move(contacts)) {
     if (!(speed > 0.0)) throw Error("the vehicle needs a forward speed", d.file, 0, "speed");
-    addBody(d.carBody, {0.0, 0.0, d.carBody.height});
+    addBody("car body", d.carBody, {0.0, 0.0, d.carBody.height});
     for (int bogie = 0; bogie < 2; ++bogie) {
         const double x = (bogie == 0 ? 0.5 : -0.5) * d.bogieCentres;
         if (const auto* b = std::get_if<TwoAxleBogieData>(&d.bogie)) buildTwoAxleBogie(bogie, x, *b);
@@ -51,11 +51,18 @@ Vehicle::Vehicle(RailSystem& system, const VehicleDescription& d, std::shared_pt
     SpeedControl(system_.forces, carBody(), track_, speed_, mass_);
 }
 
-SimTK::MobilizedBody Vehicle::addBody(const RigidBodyData& data, const SimTK::Vec3& position, bool wheelset) {
+SimTK::MobilizedBody Vehicle::addBody(const std::string& name, const RigidBodyData& data, const SimTK::Vec3& position,
+                                      bool wheelset) {
     SimTK::MobilizedBody::Free body(system_.matter.updGround(), rigidBody(data));
-    bodies_.push_back({body, position, wheelset});
+    bodies_.push_back({name, body, position, wheelset});
     mass_ += data.mass;
     return body;
+}
+
+std::string Vehicle::bodyName(SimTK::MobilizedBodyIndex body) const {
+    for (const Body& b : bodies_)
+        if (b.body.getMobilizedBodyIndex() == body) return b.name;
+    return {};
 }
 
 const Vehicle::Body& Vehicle::bodyOf(const SimTK::MobilizedBody& m) const {
@@ -88,7 +95,7 @@ void Vehicle::addWheelset(const std::string& name, double x, double load) {
     PatchSet patches;
     const double height = solveQuasiStatic(contact->geometry(), contact->model(), c, ws, state, patches).pose.z;
 
-    const SimTK::MobilizedBody body = addBody(w.body, {x, 0.0, height}, true);
+    const SimTK::MobilizedBody body = addBody("wheelset " + name, w.body, {x, 0.0, height}, true);
     VehicleWheelset out{name, x, height, load, body, contact, {}};
     if (track_->model == TrackModel::InertialRails) {
         followers_.emplace_back(system_.matter, track_, start_ + x, speed_);
@@ -129,7 +136,7 @@ void Vehicle::buildTwoAxleBogie(int index, double x, const TwoAxleBogieData& b) 
     const std::string bogie = "bogie " + std::to_string(index + 1);
     const double carLoad = 0.5 * d.carBody.mass * kGravity;  // on this bogie
     const double frameLoad = carLoad + b.frame.mass * kGravity;
-    const SimTK::MobilizedBody frame = addBody(b.frame, {x, 0.0, b.frame.height});
+    const SimTK::MobilizedBody frame = addBody(bogie + " frame", b.frame, {x, 0.0, b.frame.height});
     for (int axle = 0; axle < 2; ++axle) {
         const double xw = x + (axle == 0 ? 0.5 : -0.5) * b.wheelbase;
         const double wheelLoad = 0.25 * frameLoad + 0.5 * d.wheelset.body.mass * kGravity;
@@ -162,10 +169,11 @@ void Vehicle::buildThreePieceBogie(int index, double x, const ThreePieceBogieDat
     const double carLoad = 0.5 * d.carBody.mass * kGravity;
     const double setLoad = 0.5 * (carLoad + b.bolster.mass * kGravity);  // per spring set
     const double adapterLoad = 0.5 * (setLoad + b.sideFrame.mass * kGravity);
-    const SimTK::MobilizedBody bolster = addBody(b.bolster, {x, 0.0, b.bolster.height});
+    const SimTK::MobilizedBody bolster = addBody(bogie + " bolster", b.bolster, {x, 0.0, b.bolster.height});
     std::array<SimTK::MobilizedBody, 2> sideFrames;
     for (int k = 0; k < 2; ++k)
-        sideFrames[k] = addBody(b.sideFrame, {x, (k == 0 ? 0.5 : -0.5) * b.bearingAdapter.lateralSpacing, b.sideFrame.height});
+        sideFrames[k] = addBody(bogie + " side frame " + sideName(k), b.sideFrame,
+                                {x, (k == 0 ? 0.5 : -0.5) * b.bearingAdapter.lateralSpacing, b.sideFrame.height});
     for (int axle = 0; axle < 2; ++axle) {
         const double xw = x + (axle == 0 ? 0.5 : -0.5) * b.wheelbase;
         addWheelset(std::to_string(wheelsets_.size() + 1), xw, adapterLoad + 0.5 * d.wheelset.body.mass * kGravity);

@@ -71,18 +71,23 @@ public:
     std::optional<std::string> derailment(const SimTK::State& state) const;
     const std::vector<VehicleSpring>& springs() const { return springs_; }
     const SimTK::MobilizedBody& carBody() const { return bodies_.front().body; }
+    /// "car body", "bogie 1 bolster", "bogie 2 side frame left", "wheelset 3", …; empty for a
+    /// body that is not the vehicle's (an inertial rail, a track follower).
+    std::string bodyName(SimTK::MobilizedBodyIndex body) const;
     double mass() const { return mass_; }
     double start() const { return start_; }
     double speed() const { return speed_; }
 
 private:
     struct Body {
+        std::string name;
         SimTK::MobilizedBody body;
         SimTK::Vec3 position;  // nominal, vehicle coordinates
         bool wheelset = false;
     };
 
-    SimTK::MobilizedBody addBody(const RigidBodyData& data, const SimTK::Vec3& position, bool wheelset = false);
+    SimTK::MobilizedBody addBody(const std::string& name, const RigidBodyData& data, const SimTK::Vec3& position,
+                                 bool wheelset = false);
     // A suspension element between bodies a (above) and b at a nominal point.
     SuspensionElement addSpring(const std::string& name, const Body& a, const Body& b, const SimTK::Vec3& point,
                                  const SpringDamperData& data, double preload);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "railwear/contact/WheelRailContact.h"
+#include "railwear/plugin/LinearisedModes.h"
 #include "railwear/track/Track.h"
 #include "railwear/vehicles/VehicleDescription.h"
 
@@ -51,5 +52,20 @@ struct RunResult {
 /// Runs the vehicle from the start of the track until its leading wheelset is 5 m before the
 /// end. @throws Error on bad settings
 RunResult runVehicle(const VehicleDescription& vehicle, const RunSettings& run);
+
+/// A mode of the running vehicle (LinearisedModes.h) and the bodies that carry it.
+struct VehicleMode {
+    LinearisedMode mode;
+    /// e.g. "wheelset 1 spin 61 %, wheelset 2 spin 36 %": body, mobility (roll, pitch or, for a
+    /// wheelset, spin, yaw about Ground x, y, z; longitudinal, lateral, vertical along them —
+    /// track axes on the tangent) and share.
+    std::string carriedBy;
+};
+
+/// The vehicle's linearised modes `settle` seconds into the run (from the start's static
+/// equilibrium, the steady running there), by decreasing |λ|, without the zero modes of
+/// coordinates the forces ignore (|λ| < 1e-3/s: the station, the wheels' spin angle).
+/// @throws Error on bad settings, or if the run fails before `settle`
+std::vector<VehicleMode> vehicleModes(const VehicleDescription& vehicle, const RunSettings& run, double settle);
 
 }  // namespace railwear
