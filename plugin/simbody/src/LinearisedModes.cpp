@@ -1,5 +1,7 @@
 #include "railwear/plugin/LinearisedModes.h"
 
+#include <Simbody.h>
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -30,7 +32,7 @@ Variables freeVariables(const SimTK::SimbodyMatterSubsystem& matter, const SimTK
         const SimTK::MobilizedBody& m = matter.getMobilizedBody(b);
         if (m.getUMotionMethod(s) == SimTK::Motion::Free)
             for (int k = 0; k < m.getNumU(s); ++k) {
-                v.u.push_back({static_cast<int>(v.y.size()), ModeShare{b, k, 0.0}});
+                v.u.push_back({static_cast<int>(v.y.size()), ModeShare{static_cast<int>(b), k, 0.0}});
                 v.y.push_back(nq + m.getFirstUIndex(s) + k);
             }
     }

@@ -13,20 +13,24 @@
 /// Variables: Simbody's own. Prescribed q and u (Motion::Prescribed or Zero, e.g. a TrackFollower)
 /// are not variables. A Free mobilizer's quaternion has four q for three rotations: its norm
 /// direction appears as a mode of eigenvalue zero, as do coordinates the forces do not depend on
-/// (the station along tangent track, the wheels' angle of spin). Eigenvalues in 1/s.
+/// (the station along tangent track, the wheels' angle of spin). Eigenvalues in 1/s. The header
+/// holds no Simbody header, so that code built without Simbody's flags can take the results.
 /// Linearising through contact tables: the central difference is taken over ±1e-7 of each
 /// variable, inside one table cell, where the table is linear.
 
-#include <Simbody.h>
-
 #include <complex>
 #include <vector>
+
+namespace SimTK {
+class MultibodySystem;
+class State;
+}  // namespace SimTK
 
 namespace railwear {
 
 /// A mobility's part in a mode: |u_k|² of the eigenvector over Σ|u|² (the mode's velocity).
 struct ModeShare {
-    SimTK::MobilizedBodyIndex body;
+    int body = 0;      ///< its SimTK::MobilizedBodyIndex
     int mobility = 0;  ///< within the body's mobilizer (Free: ω_x, ω_y, ω_z, v_x, v_y, v_z in Ground)
     double share = 0.0;
 };
