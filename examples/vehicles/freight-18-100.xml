@@ -9,7 +9,11 @@
      and bolster (0.6 t) from the literature, the bearing-adapter, lateral and longitudinal
      spring-set, centre-bowl and side-bearer stiffnesses, the side-bearer clearance and all
      friction coefficients but the wedges'. The wheel profile stands for GOST 10791-2011 with the
-     construction details assumed in StandardProfiles.h. -->
+     construction details assumed in StandardProfiles.h.
+     Numerical: spin-inertia-factor="4" slows the wheelsets' spin to the pace of their lateral
+     creep (SpinInertiaScaling.h; railwear modes shows both): half the integrator steps, with
+     roll, yaw and the gyroscopic moments those of the true wheelset. Remove it for the true
+     spin inertia. -->
 <railwear-vehicle name="Gondola 12-132 on 18-100 bogies">
   <identifier name="mc" value="84.5 t" meaning="car body mass: 84.5 t loaded, 14 t empty"/>
   <identifier name="Jc" value="1.3e5 1.42e6 1.43e6 kg*m^2" meaning="car body inertia (loaded; ASSUMED)"/>
@@ -17,7 +21,8 @@
   <identifier name="phi" value="0.1" meaning="relative friction of the wedges: 0.08-0.12 loaded, 0.10-0.16 empty"/>
   <identifier name="wheel" value="GOST10791" meaning="wheel profile: a standard name or a profile file"/>
   <track gauge="1520 mm" gauge-depth="13 mm" inclination="1:20" rail="R65" friction="0.3"/>
-  <wheelset mass="1.3 t" inertia="700 90 700 kg*m^2" radius="0.475 m" back-to-back="1440 mm" profile="$wheel"/>
+  <wheelset mass="1.3 t" inertia="700 90 700 kg*m^2" radius="0.475 m" back-to-back="1440 mm" profile="$wheel"
+            spin-inertia-factor="4"/>
   <car-body mass="$mc" inertia="$Jc" height="$hc"/>
   <three-piece-bogie centre-distance="8.65 m" wheelbase="1.85 m">
     <side-frame mass="400 kg" inertia="20 130 140 kg*m^2" height="0.48 m"/>

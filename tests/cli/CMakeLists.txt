@@ -67,8 +67,9 @@ set_tests_properties(cli_params_rail_aligned PROPERTIES PASS_REGULAR_EXPRESSION
   "W1,-?0\\.000\nW2,-?0\\.000\nW3,-?0\\.000\nW4,-?0\\.000")
 
 # The loaded 18-100 at 40 km/h: its fastest modes are the wheelsets' spin against longitudinal
-# creep, which bound Runge-Kutta-Merson's step near 0.46 ms (what the integrator takes).
+# creep, slowed fourfold by the vehicle file's spin-inertia-factor to the pace of the lateral
+# creep (3209/s): they bound Runge-Kutta-Merson's step near 1.08 ms (0.46 ms unscaled).
 add_test(NAME cli_modes_freight
   COMMAND ${RW} modes ${PROJECT_SOURCE_DIR}/examples/vehicles/freight-18-100.xml --speed 40 --settle 0.5)
 set_tests_properties(cli_modes_freight PROPERTIES PASS_REGULAR_EXPRESSION
-  "mode,real_1_s,imag_1_s,frequency_Hz,damping_ratio,merson_step_ms,carried_by\n1,-7[0-9][0-9][0-9]\\.[0-9]+,0\\.000,0\\.000,1\\.0000,0\\.4[5-7][0-9]*,\"wheelset [1-4] spin")
+  "mode,real_1_s,imag_1_s,frequency_Hz,damping_ratio,merson_step_ms,carried_by\n1,-3[23][0-9][0-9]\\.[0-9]+,0\\.000,0\\.000,1\\.0000,1\\.[01][0-9]*,\"wheelset [1-4] spin")

@@ -10,6 +10,7 @@
 #include "railwear/contact/StandardProfiles.h"
 #include "railwear/plugin/Conversions.h"
 #include "railwear/plugin/InertialRails.h"
+#include "railwear/plugin/SpinInertiaScaling.h"
 #include "railwear/vehicles/SpeedControl.h"
 
 namespace railwear {
@@ -95,7 +96,10 @@ void Vehicle::addWheelset(const std::string& name, double x, double load) {
     PatchSet patches;
     const double height = solveQuasiStatic(contact->geometry(), contact->model(), c, ws, state, patches).pose.z;
 
-    const SimTK::MobilizedBody body = addBody("wheelset " + name, w.body, {x, 0.0, height}, true);
+    RigidBodyData spinning = w.body;
+    spinning.inertia[1] *= w.spinInertiaFactor;
+    const SimTK::MobilizedBody body = addBody("wheelset " + name, spinning, {x, 0.0, height}, true);
+    if (w.spinInertiaFactor > 1.0) SpinInertiaScaling(system_.forces, body, spinning.inertia[1] - w.body.inertia[1]);
     VehicleWheelset out{name, x, height, load, body, contact, {}};
     if (track_->model == TrackModel::InertialRails) {
         followers_.emplace_back(system_.matter, track_, start_ + x, speed_);

@@ -84,7 +84,8 @@ struct Reader {
 
     RigidBodyData body(const XmlElement& e, bool withHeight = true) const {
         e.allowAttributes(withHeight ? std::set<std::string>{"mass", "inertia", "height"}
-                                     : std::set<std::string>{"mass", "inertia", "radius", "back-to-back", "profile", "profile-right"});
+                                     : std::set<std::string>{"mass", "inertia", "radius", "back-to-back", "profile", "profile-right",
+                                                             "spin-inertia-factor"});
         const Fields f = fields(e);
         RigidBodyData b;
         b.mass = f.positive("mass", D::Mass);
@@ -116,6 +117,10 @@ struct Reader {
         w.backToBack = f.positive("back-to-back", D::Length);
         w.profile = f.name("profile", w.profile);
         if (e.text("profile-right")) w.profileRight = f.name("profile-right", "");
+        w.spinInertiaFactor = f.value("spin-inertia-factor", D::Dimensionless, w.spinInertiaFactor);
+        if (!(w.spinInertiaFactor >= 1.0)) e.fail("must be at least 1 (1: the true spin inertia)", "spin-inertia-factor");
+        if (w.spinInertiaFactor * w.body.inertia[1] > w.body.inertia[0] + w.body.inertia[2])
+            e.fail("too large: k·I_y must not exceed I_x + I_z (a rigid body's inertia)", "spin-inertia-factor");
         return w;
     }
 

@@ -43,6 +43,8 @@ struct WheelsetData {
     double backToBack = 1.360;     ///< [m]
     std::string profile = "S1002"; ///< standard name or file, left and right unless profileRight
     std::optional<std::string> profileRight;
+    /// k ≥ 1: the spin answers torques with k·I_y (SpinInertiaScaling.h); 1 is the true wheelset.
+    double spinInertiaFactor = 1.0;
 };
 
 struct TwoAxleBogieData {
