@@ -1,6 +1,7 @@
 // The linearised modes of a free wheelset in steady rolling against Kalker's linear theory: its
-// two fast creep-damped modes, where longitudinal creep damps the spin (with the longitudinal
-// motion) and the yaw, have the decay rates that Kalker's coefficient C11 gives; and the step
+// fast creep-damped modes, where longitudinal creep damps the spin (with the longitudinal
+// motion) and creep damps the lateral motion and the yaw, decay at the rates that Kalker's C11
+// and C22 give; no mode turns at half the spin rate (as a quaternion's would); and the step
 // bound of Runge-Kutta-Merson on the real and imaginary axes.
 
 #include <gtest/gtest.h>
@@ -32,7 +33,7 @@ const LinearisedMode& carriedBy(const std::vector<LinearisedMode>& modes, int k)
 
 }  // namespace
 
-TEST(LinearisedModes, FastWheelsetModesFollowKalkersCreepCoefficient) {
+TEST(LinearisedModes, FastWheelsetModesFollowKalkersCreepCoefficients) {
     // The Manchester wheelset, S1002 on 60E1 at 1:40, centred, rolling at 20 m/s on its weight;
     // friction high enough that no element slips, the linear theory's premise (at μ = 0.3 the
     // spin creepage of the contact angle leaves part of each patch slipping, and the
@@ -50,20 +51,21 @@ TEST(LinearisedModes, FastWheelsetModesFollowKalkersCreepCoefficient) {
     const SimTK::State& state = integrator.getState();
     w.system.realize(state, SimTK::Stage::Velocity);
 
-    // f11 = G·a·b·C11 of each wheel's patch (its equivalent ellipse), at its rolling radius and
-    // its lateral distance from the axle centre.
+    // f11 = G·a·b·C11 and f22 = G·a·b·C22 of each wheel's patch (its equivalent ellipse), at its
+    // rolling radius and its lateral distance b from the axle centre.
     PatchSet patches;
     w.force.calcPatches(state, patches);
     ASSERT_EQ(patches.count, 2);
     const ElasticMaterial& steel = contactModel.material;
-    double f11 = 0.0, yawDamping = 0.0, radius = 0.0;
+    double f11 = 0.0, f22 = 0.0, yawDamping = 0.0, radius = 0.0;
     for (int i = 0; i < patches.count; ++i) {
         const ContactPatch& p = patches.patches[i];
         ASSERT_EQ(p.slipElements, 0);
-        const double c11 = kalkerCoefficients(p.equivalentA / p.equivalentB, steel.poissonRatio).c11;
-        const double f = steel.shearModulus() * p.equivalentA * p.equivalentB * c11;
+        const CreepCoefficients c = kalkerCoefficients(p.equivalentA / p.equivalentB, steel.poissonRatio);
+        const double gab = steel.shearModulus() * p.equivalentA * p.equivalentB, f = gab * c.c11;
         const double b = std::abs(patchLoad(p, w.force.getGeometry(state).railPose[static_cast<int>(p.side)]).point.y());
         f11 += f;
+        f22 += gab * c.c22;
         yawDamping += f * b * b;
         radius += 0.5 * p.rollingRadius;
     }
@@ -75,13 +77,19 @@ TEST(LinearisedModes, FastWheelsetModesFollowKalkersCreepCoefficient) {
     const LinearisedMode& spin = carriedBy(modes, 1);
     EXPECT_NEAR(spin.eigenvalue.real() / spinRate, 1.0, 0.01);
     EXPECT_NEAR(spin.eigenvalue.imag(), 0.0, 1e-6 * std::abs(spin.eigenvalue));
-    // Yaw: the wheels' longitudinal creep ∓b·ψ̇/V, a moment −Σ f11·b²·ψ̇/V (the mode is not
-    // quite pure yaw: 1.5 % slower here).
-    const double yawRate = -yawDamping / (kIzz * speed);
-    const LinearisedMode& yaw = carriedBy(modes, 2);
-    EXPECT_NEAR(yaw.eigenvalue.real() / yawRate, 1.0, 0.03);
-    std::printf("spin %.1f 1/s (Kalker %.1f), yaw %.1f 1/s (Kalker %.1f); Merson's stable step %.3f ms\n",
-                spin.eigenvalue.real(), spinRate, yaw.eigenvalue.real(), yawRate, 1e3 * mersonStableStep(spin.eigenvalue));
+    // Lateral motion and yaw: creep forces −f22·ẏ/V on the mass and moments −f11·b²·ψ̇/V on I_z;
+    // the two modes couple (the yaw angle enters the lateral creepage) into a pair whose decay
+    // rates sum to those of the two alone (the trace), 1.6 % more here.
+    const double lateralRate = -f22 / (kMass * speed), yawRate = -yawDamping / (kIzz * speed);
+    double pairSum = 0.0;
+    for (const LinearisedMode& m : modes)
+        if (m.eigenvalue.real() < 0.1 * yawRate && !m.shape.empty() && (m.shape[0].mobility == 2 || m.shape[0].mobility == 4))
+            pairSum += m.eigenvalue.imag() > 0.0 ? 2.0 * m.eigenvalue.real() : m.eigenvalue.real();
+    EXPECT_NEAR(pairSum / (lateralRate + yawRate), 1.0, 0.03);
+    const double halfSpin = 0.5 * speed / radius;
+    for (const LinearisedMode& m : modes) EXPECT_GT(std::abs(m.eigenvalue.imag() - halfSpin), 0.02 * halfSpin);
+    std::printf("spin %.1f 1/s (Kalker %.1f), lateral and yaw %.1f 1/s (Kalker %.1f); Merson's stable step %.3f ms\n",
+                spin.eigenvalue.real(), spinRate, pairSum, lateralRate + yawRate, 1e3 * mersonStableStep(spin.eigenvalue));
 }
 
 TEST(LinearisedModes, MersonsStepBoundOnTheAxes) {

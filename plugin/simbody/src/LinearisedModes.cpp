@@ -14,61 +14,120 @@ namespace {
 constexpr double kRelativeStep = 1e-7;  // central difference of each variable
 constexpr double kShownShare = 0.05;
 
-// The variables: indices into the state's Y = (q, u, z), and for each u which body and mobility.
+// The variables x. A free body's orientation is R = Rz(ψ)·Rx(φ)·Ry(β) (yaw, roll, then pitch or
+// spin about the body's y axis) and its position p: a wheelset rolling steadily is then a fixed
+// point with β cyclic. Its quaternion's four q, rotating at half the spin rate, would add modes
+// of their own (eigenvalues ±i·Ω/2). Other mobilizers keep their q. Then every free u, then z.
 struct Variables {
-    std::vector<int> y;
-    std::vector<std::pair<int, ModeShare>> u;  // position in y, its mobility
+    std::vector<SimTK::MobilizedBody> rigid;  // x[6i .. 6i+5] = ψ, φ, β, p
+    std::vector<int> q, u;                    // state indices
+    std::vector<ModeShare> mobility;          // of each u
+    int nz = 0;
+    int size() const { return static_cast<int>(6 * rigid.size() + q.size() + u.size()) + nz; }
+    int firstU() const { return static_cast<int>(6 * rigid.size() + q.size()); }
 };
 
 Variables freeVariables(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) {
     Variables v;
-    const int nq = s.getNQ(), nu = s.getNU();
     for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
         const SimTK::MobilizedBody& m = matter.getMobilizedBody(b);
-        if (m.getQMotionMethod(s) == SimTK::Motion::Free)
-            for (int k = 0; k < m.getNumQ(s); ++k) v.y.push_back(m.getFirstQIndex(s) + k);
+        if (m.getQMotionMethod(s) != SimTK::Motion::Free) continue;
+        if (SimTK::MobilizedBody::Free::isInstanceOf(m) && m.getNumQ(s) == 7) v.rigid.push_back(m);
+        else
+            for (int k = 0; k < m.getNumQ(s); ++k) v.q.push_back(m.getFirstQIndex(s) + k);
     }
     for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
         const SimTK::MobilizedBody& m = matter.getMobilizedBody(b);
         if (m.getUMotionMethod(s) == SimTK::Motion::Free)
             for (int k = 0; k < m.getNumU(s); ++k) {
-                v.u.push_back({static_cast<int>(v.y.size()), ModeShare{static_cast<int>(b), k, 0.0}});
-                v.y.push_back(nq + m.getFirstUIndex(s) + k);
+                v.u.push_back(m.getFirstUIndex(s) + k);
+                v.mobility.push_back({static_cast<int>(b), k, 0.0});
             }
     }
-    for (int k = 0; k < s.getNZ(); ++k) v.y.push_back(nq + nu + k);
+    v.nz = s.getNZ();
     return v;
 }
 
-Eigen::VectorXd derivative(const SimTK::MultibodySystem& system, SimTK::State& s, const std::vector<int>& y) {
+SimTK::Rotation orientation(const double* a) {
+    return SimTK::Rotation(SimTK::BodyRotationSequence, a[0], SimTK::ZAxis, a[1], SimTK::XAxis, a[2], SimTK::YAxis);
+}
+
+Eigen::VectorXd variablesOf(const Variables& v, SimTK::State& s, const SimTK::MultibodySystem& system) {
+    system.realize(s, SimTK::Stage::Position);
+    Eigen::VectorXd x(v.size());
+    int i = 0;
+    for (const SimTK::MobilizedBody& m : v.rigid) {
+        const SimTK::Transform& X = m.getBodyTransform(s);
+        const SimTK::Vec3 a = X.R().convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence, SimTK::ZAxis,
+                                                                          SimTK::XAxis, SimTK::YAxis);
+        for (int k = 0; k < 3; ++k) x[i + k] = a[k], x[i + 3 + k] = X.p()[k];
+        i += 6;
+    }
+    for (int k : v.q) x[i++] = s.getQ()[k];
+    for (int k : v.u) x[i++] = s.getU()[k];
+    for (int k = 0; k < v.nz; ++k) x[i++] = s.getZ()[k];
+    return x;
+}
+
+void setVariables(const Variables& v, const Eigen::VectorXd& x, SimTK::State& s) {
+    int i = 0;
+    for (const SimTK::MobilizedBody& m : v.rigid) {
+        m.setQToFitTransform(s, SimTK::Transform(orientation(&x[i]), SimTK::Vec3(x[i + 3], x[i + 4], x[i + 5])));
+        i += 6;
+    }
+    for (int k : v.q) s.updQ()[k] = x[i++];
+    for (int k : v.u) s.updU()[k] = x[i++];
+    for (int k = 0; k < v.nz; ++k) s.updZ()[k] = x[i++];
+}
+
+// ẋ at x: the angles' rates from ω = ψ̇·z + φ̇·Rz(ψ)·x + β̇·Rz(ψ)·Rx(φ)·y.
+Eigen::VectorXd rates(const Variables& v, const Eigen::VectorXd& x, SimTK::State& s, const SimTK::MultibodySystem& system) {
+    setVariables(v, x, s);
     system.realize(s, SimTK::Stage::Acceleration);
-    Eigen::VectorXd d(y.size());
-    for (std::size_t i = 0; i < y.size(); ++i) d[i] = s.getYDot()[y[i]];
+    Eigen::VectorXd d(x.size());
+    int i = 0;
+    for (const SimTK::MobilizedBody& m : v.rigid) {
+        const SimTK::Rotation yaw(x[i], SimTK::ZAxis), roll(x[i + 1], SimTK::XAxis);
+        const SimTK::Vec3 axes[3] = {SimTK::Vec3(0, 0, 1), yaw * SimTK::Vec3(1, 0, 0), yaw * (roll * SimTK::Vec3(0, 1, 0))};
+        Eigen::Matrix3d W;
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) W(r, c) = axes[c][r];
+        const SimTK::Vec3& w = m.getBodyAngularVelocity(s);
+        d.segment<3>(i) = W.partialPivLu().solve(Eigen::Vector3d(w[0], w[1], w[2]));
+        const SimTK::Vec3& p = m.getBodyOriginVelocity(s);
+        d.segment<3>(i + 3) = Eigen::Vector3d(p[0], p[1], p[2]);
+        i += 6;
+    }
+    for (int k : v.q) d[i++] = s.getQDot()[k];
+    for (int k : v.u) d[i++] = s.getUDot()[k];
+    for (int k = 0; k < v.nz; ++k) d[i++] = s.getZDot()[k];
     return d;
 }
 
-Eigen::MatrixXd jacobian(const SimTK::MultibodySystem& system, const SimTK::State& state, const std::vector<int>& y) {
+Eigen::MatrixXd jacobian(const SimTK::MultibodySystem& system, const SimTK::State& state, const Variables& v) {
     SimTK::State s = state;
-    Eigen::MatrixXd J(y.size(), y.size());
-    for (std::size_t j = 0; j < y.size(); ++j) {
-        const double x = state.getY()[y[j]], h = kRelativeStep * std::max(1.0, std::abs(x));
-        s.updY()[y[j]] = x + h;
-        const Eigen::VectorXd plus = derivative(system, s, y);
-        s.updY()[y[j]] = x - h;
-        J.col(j) = (plus - derivative(system, s, y)) / (2.0 * h);
-        s.updY()[y[j]] = x;
+    const Eigen::VectorXd x0 = variablesOf(v, s, system);
+    Eigen::MatrixXd J(x0.size(), x0.size());
+    for (int j = 0; j < x0.size(); ++j) {
+        const double h = kRelativeStep * std::max(1.0, std::abs(x0[j]));
+        Eigen::VectorXd x = x0;
+        x[j] = x0[j] + h;
+        const Eigen::VectorXd plus = rates(v, x, s, system);
+        x[j] = x0[j] - h;
+        J.col(j) = (plus - rates(v, x, s, system)) / (2.0 * h);
     }
     return J;
 }
 
 std::vector<ModeShare> shape(const Eigen::VectorXcd& vector, const Variables& v) {
+    const int first = v.firstU();
     double total = 0.0;
-    for (const auto& [i, m] : v.u) total += std::norm(vector[i]);
+    for (std::size_t k = 0; k < v.u.size(); ++k) total += std::norm(vector[first + k]);
     std::vector<ModeShare> out;
     if (!(total > 0.0)) return out;
-    for (const auto& [i, m] : v.u) {
-        ModeShare s = m;
-        s.share = std::norm(vector[i]) / total;
+    for (std::size_t k = 0; k < v.u.size(); ++k) {
+        ModeShare s = v.mobility[k];
+        s.share = std::norm(vector[first + k]) / total;
         if (s.share >= kShownShare) out.push_back(s);
     }
     std::sort(out.begin(), out.end(), [](const ModeShare& a, const ModeShare& b) { return a.share > b.share; });
@@ -86,7 +145,7 @@ double LinearisedMode::dampingRatio() const {
 
 std::vector<LinearisedMode> linearisedModes(const SimTK::MultibodySystem& system, const SimTK::State& state) {
     const Variables v = freeVariables(system.getMatterSubsystem(), state);
-    const Eigen::EigenSolver<Eigen::MatrixXd> solver(jacobian(system, state, v.y));
+    const Eigen::EigenSolver<Eigen::MatrixXd> solver(jacobian(system, state, v));
     std::vector<LinearisedMode> modes;
     for (int k = 0; k < solver.eigenvalues().size(); ++k) {
         const std::complex<double> lambda = solver.eigenvalues()[k];

@@ -10,11 +10,14 @@
 /// λ = −(2·f11/V)·(1/m + r²/I_y), yaw at −2·f11·b²/(I_z·V), lateral against f22): they bound the
 /// step of an explicit integrator, in inverse proportion to the speed.
 ///
-/// Variables: Simbody's own. Prescribed q and u (Motion::Prescribed or Zero, e.g. a TrackFollower)
-/// are not variables. A Free mobilizer's quaternion has four q for three rotations: its norm
-/// direction appears as a mode of eigenvalue zero, as do coordinates the forces do not depend on
-/// (the station along tangent track, the wheels' angle of spin). Eigenvalues in 1/s. The header
-/// holds no Simbody header, so that code built without Simbody's flags can take the results.
+/// Variables: a free body's (MobilizedBody::Free with quaternions) orientation as yaw, roll and
+/// pitch, R = Rz(ψ)·Rx(φ)·Ry(β), and its position; other mobilizers' own q; every u; every z.
+/// Prescribed q and u (Motion::Prescribed or Zero, e.g. a TrackFollower) are not variables. In
+/// these angles a wheelset rolling steadily is a fixed point, its spin angle β a cyclic
+/// coordinate; a quaternion would rotate at half the spin rate and add modes of ±i·Ω/2 that are
+/// none of the vehicle's. Coordinates the forces do not depend on (the station along tangent
+/// track, the spin angle) give modes of eigenvalue zero. Eigenvalues in 1/s. The header holds no
+/// Simbody header, so that code built without Simbody's flags can take the results.
 /// Linearising through contact tables: the central difference is taken over ±1e-7 of each
 /// variable, inside one table cell, where the table is linear.
 
