@@ -4,11 +4,16 @@
      that class, every value ASSUMED from typical Russian railcars of 1520 mm gauge: a 30 t car
      body on two 3 t motor bogies 13 m apart, 2.4 m wheelbase, coil-spring primary and
      secondary suspension with about 70 mm total static deflection, an anti-roll bar, GOST
-     wagon wheels standing in for its (unknown) locomotive profile. -->
+     wagon wheels standing in for its (unknown) locomotive profile.
+     Numerical: spin-inertia-factor="2" slows the wheelsets' spin, the fastest mode (almost pure
+     spin: the primary suspension holds the axle), towards the pace of the wheelsets' vertical
+     modes on the rails (SpinInertiaScaling.h; railwear modes shows both): Merson's stable step
+     1.5 -> 2.4 ms at 60 km/h. Remove it for the true spin inertia. -->
 <railwear-vehicle name="AC4-type railcar (assumed data)">
   <identifier name="mc" value="30 t" meaning="car body mass, with equipment and crew"/>
   <track gauge="1520 mm" gauge-depth="13 mm" inclination="1:20" rail="R65" friction="0.3"/>
-  <wheelset mass="1.6 t" inertia="900 120 900 kg*m^2" radius="0.475 m" back-to-back="1440 mm" profile="GOST10791"/>
+  <wheelset mass="1.6 t" inertia="900 120 900 kg*m^2" radius="0.475 m" back-to-back="1440 mm" profile="GOST10791"
+            spin-inertia-factor="2"/>
   <car-body mass="$mc" inertia="6.0e4 5.0e5 5.0e5 kg*m^2" height="1.7 m"/>
   <two-axle-bogie centre-distance="13 m" wheelbase="2.4 m">
     <frame mass="3 t" inertia="2000 2500 4000 kg*m^2" height="0.65 m"/>
