@@ -1,5 +1,6 @@
 # railwear_contact: profiles, wheel-rail contact geometry, contact tables, the normal and
-# tangential contact models and the input-file helpers. Plain C++/Eigen, no Simbody headers.
+# tangential contact models and the input-file helpers. Plain C++/Eigen, no Simbody headers
+# (TBB builds a contact table's yaw rows in parallel).
 railwear_add_library(railwear_contact contact
   src/AtomicFile.cpp
   src/Conicity.cpp
@@ -35,7 +36,7 @@ railwear_add_library(railwear_contact contact
   src/io/TextFile.cpp
   src/io/XmlFile.cpp
 )
-target_link_libraries(railwear_contact PUBLIC Eigen3::Eigen PRIVATE tinyxml2::tinyxml2)
+target_link_libraries(railwear_contact PUBLIC Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 TBB::tbb)
 railwear_numeric_target(railwear_contact)
 # FASTSIM's element step is cloned for AVX-512 (which has FMA) and AVX2 (which has not): without
 # contraction every clone rounds alike, so results do not depend on which one the CPU picks.

@@ -1,5 +1,7 @@
 #include "railwear/contact/ContactTable.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -39,8 +41,11 @@ ContactTable& ContactTable::operator=(const ContactTable& other) {
     first_ = other.first_;
     last_ = other.last_;
     nodes_ = other.nodes_;
-    reserveWithRoom(pool_, other.pool_.size());
-    pool_.assign(other.pool_.begin(), other.pool_.end());
+    pools_.resize(other.pools_.size());
+    for (std::size_t j = 0; j < pools_.size(); ++j) {
+        reserveWithRoom(pools_[j], other.pools_[j].size());
+        pools_[j].assign(other.pools_[j].begin(), other.pools_[j].end());
+    }
     return *this;
 }
 
@@ -50,54 +55,57 @@ void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
     separationStep_ = geometry.options().separationStep;
     absentGap_ = geometry.options().candidateGapLimit;
     nodes_.assign(static_cast<std::size_t>(ny) * options_.yawNodes.size(), Node{});
-    pool_.clear();
-    ContactWorkspace ws;
-    WheelsetContact contact;
-    const int centre = ny / 2;
+    pools_.resize(options_.yawNodes.size());
     first_.assign(options_.yawNodes.size(), 0);
     last_.assign(options_.yawNodes.size(), ny - 1);
-    for (std::size_t j = 0; j < options_.yawNodes.size(); ++j) {
-        // March outwards from the centre so that each node starts from its neighbour's roll.
-        for (int m = 0; m < ny; ++m) {
-            const int i = m <= centre ? centre - m : m;
-            if (i < first_[j] || i > last_[j]) continue;  // beyond where a wheel left its rail
-            const int neighbour = m == 0 ? -1 : (m <= centre ? i + 1 : i - 1);
-            const double guess = neighbour < 0 ? 0.0 : nodes_[j * ny + neighbour].pose.roll;
-            const double y = -options_.lateralRange + i * lateralStep_;
-            WheelsetPose pose;
-            try {
-                pose = geometry.solveRigid(y, options_.yawNodes[j], std::nullopt, ws, guess);
-            } catch (const Error&) {
-                // Far out a wheel climbs off its rail: at this yaw the table ends there (a
-                // lookup beyond is a derailment). Near the centre the profiles cannot be in
-                // contact at all.
-                if (std::abs(y) < kMinimumRange) throw;
-                (i < centre ? first_[j] : last_[j]) = i < centre ? i + 1 : i - 1;
-                continue;
-            }
-            geometry.evaluate(pose, contact, ws);
-            Node& n = nodes_[j * ny + i];
-            n.pose = pose;
-            for (int s = 0; s < 2; ++s) {
-                const SideContact& sc = contact.sides[s];
-                n.count[s] = sc.count;
-                for (int k = 0; k < sc.count; ++k) {
-                    const auto& p = sc.points[k];
-                    NodePoint& np = n.points[s][k];
-                    np.geometry = p.geometry;
-                    np.offset = static_cast<std::uint32_t>(pool_.size());
-                    np.floorLo = np.floorHi = p.geometry.railArc;
-                    if (p.separation.sourceCount() == 1) {  // an evaluation has one source
-                        const auto& src = p.separation.source(0);
-                        pool_.insert(pool_.end(), src.nodes, src.nodes + src.count);
-                        np.count = static_cast<std::uint32_t>(src.count);
-                        np.origin = src.origin;
-                        for (int q = 0; q < src.count; ++q)
-                            if (src.nodes[q].h <= kBasinDepth) {
-                                np.floorLo = std::min(np.floorLo, src.nodes[q].railArc);
-                                np.floorHi = std::max(np.floorHi, src.nodes[q].railArc);
-                            }
-                    }
+    tbb::parallel_for(std::size_t(0), options_.yawNodes.size(), [&](std::size_t j) { rebuildRow(geometry, j); });
+}
+
+void ContactTable::rebuildRow(const WheelsetContactGeometry& geometry, std::size_t j) {
+    const int ny = options_.lateralNodes, centre = ny / 2;
+    std::vector<SeparationNode>& pool = pools_[j];
+    pool.clear();
+    ContactWorkspace ws;
+    WheelsetContact contact;
+    // March outwards from the centre so that each node starts from its neighbour's roll.
+    for (int m = 0; m < ny; ++m) {
+        const int i = m <= centre ? centre - m : m;
+        if (i < first_[j] || i > last_[j]) continue;  // beyond where a wheel left its rail
+        const int neighbour = m == 0 ? -1 : (m <= centre ? i + 1 : i - 1);
+        const double guess = neighbour < 0 ? 0.0 : nodes_[j * ny + neighbour].pose.roll;
+        const double y = -options_.lateralRange + i * lateralStep_;
+        WheelsetPose pose;
+        try {
+            pose = geometry.solveRigid(y, options_.yawNodes[j], std::nullopt, ws, guess);
+        } catch (const Error&) {
+            // Far out a wheel climbs off its rail: at this yaw the table ends there (a lookup
+            // beyond is a derailment). Near the centre the profiles cannot be in contact at all.
+            if (std::abs(y) < kMinimumRange) throw;
+            (i < centre ? first_[j] : last_[j]) = i < centre ? i + 1 : i - 1;
+            continue;
+        }
+        geometry.evaluate(pose, contact, ws);
+        Node& n = nodes_[j * ny + i];
+        n.pose = pose;
+        for (int s = 0; s < 2; ++s) {
+            const SideContact& sc = contact.sides[s];
+            n.count[s] = sc.count;
+            for (int k = 0; k < sc.count; ++k) {
+                const auto& p = sc.points[k];
+                NodePoint& np = n.points[s][k];
+                np.geometry = p.geometry;
+                np.offset = static_cast<std::uint32_t>(pool.size());
+                np.floorLo = np.floorHi = p.geometry.railArc;
+                if (p.separation.sourceCount() == 1) {  // an evaluation has one source
+                    const auto& src = p.separation.source(0);
+                    pool.insert(pool.end(), src.nodes, src.nodes + src.count);
+                    np.count = static_cast<std::uint32_t>(src.count);
+                    np.origin = src.origin;
+                    for (int q = 0; q < src.count; ++q)
+                        if (src.nodes[q].h <= kBasinDepth) {
+                            np.floorLo = std::min(np.floorLo, src.nodes[q].railArc);
+                            np.floorHi = std::max(np.floorHi, src.nodes[q].railArc);
+                        }
                 }
             }
         }
@@ -210,12 +218,14 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
 
     struct Source {
         const Node* node;
+        const SeparationNode* pool;  // of its yaw row
         double weight, oddWeight;
     };
-    std::array<Source, 4> sources{{{&node(i, j), (1 - w) * (1 - v), (1 - w) * (1 - vOdd)},
-                                   {&node(i + 1, j), w * (1 - v), w * (1 - vOdd)},
-                                   {&node(i, j1), (1 - w) * v, (1 - w) * vOdd},
-                                   {&node(i + 1, j1), w * v, w * vOdd}}};
+    const SeparationNode *pool = pools_[j].data(), *pool1 = pools_[j1].data();
+    std::array<Source, 4> sources{{{&node(i, j), pool, (1 - w) * (1 - v), (1 - w) * (1 - vOdd)},
+                                   {&node(i + 1, j), pool, w * (1 - v), w * (1 - vOdd)},
+                                   {&node(i, j1), pool1, (1 - w) * v, (1 - w) * vOdd},
+                                   {&node(i + 1, j1), pool1, w * v, w * vOdd}}};
     // The nodes that weigh, in a fixed order: points are matched the same way across the whole
     // cell, so the blend changes continuously with the weights.
     int nSources = 0;
@@ -252,7 +262,7 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
                     ids[match] = Identity{};
                 }
                 Identity& id = ids[match];
-                id.members[id.size++] = {k, &np.geometry, pool_.data() + np.offset,
+                id.members[id.size++] = {k, &np.geometry, sources[k].pool + np.offset,
                                          static_cast<int>(np.count), np.origin, np.floorLo, np.floorHi,
                                          sources[k].weight, sources[k].oddWeight};
                 id.weight += sources[k].weight;

@@ -54,7 +54,10 @@ public:
     /// one another again and again differ a little in size.
     ContactTable& operator=(const ContactTable& other);
 
-    /// Recomputes every node from the geometry's current profiles (in the same storage).
+    /// Recomputes every node from the geometry's current profiles (in the same storage). The yaw
+    /// rows are independent (each is marched from the centre outwards, a node starting from its
+    /// neighbour's roll) and are built in parallel, each into its own storage: the result does
+    /// not depend on the thread count.
     void rebuild(const WheelsetContactGeometry& geometry);
 
     /// Rigid-contact geometry at lateral displacement y and yaw. Returns false outside the
@@ -77,7 +80,7 @@ public:
 private:
     struct NodePoint {
         ContactPointGeometry geometry;
-        std::uint32_t offset = 0;  // into pool_
+        std::uint32_t offset = 0;  // into its yaw row's pool
         std::uint32_t count = 0;
         double origin = 0.0;
         /// Rail arcs where the separation stays within kBasinDepth of its minimum [m]: on a
@@ -113,6 +116,7 @@ private:
     /// The cell of lookupAligned()'s y' (computed once for its yaw rows), and the blend of a cell.
     std::optional<Cell> alignedCell(const WheelsetPose& pose, double radius) const;
     void fill(const Cell& c, double y, double yaw, WheelsetContact& out) const;
+    void rebuildRow(const WheelsetContactGeometry& geometry, std::size_t row);
 
     const Node& node(int lateral, int yaw) const {
         return nodes_[static_cast<std::size_t>(yaw) * options_.lateralNodes + lateral];
@@ -126,7 +130,7 @@ private:
     double absentGap_ = 1e-3;  // the gap of a point where a node lacks it [m]
     std::vector<int> first_, last_;  // valid lateral nodes of each yaw row
     std::vector<Node> nodes_;
-    std::vector<SeparationNode> pool_;
+    std::vector<std::vector<SeparationNode>> pools_;  // per yaw row: its nodes' separation functions
 };
 
 /// Normal interpenetration of a contact point for the actual pose, to first order in the
