@@ -1,5 +1,6 @@
 #include "railwear/vehicles/VehicleRun.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -12,7 +13,6 @@ namespace railwear {
 namespace {
 
 constexpr double kLeadTangent = 50.0;  // before a curve [m]
-constexpr double kZeroMode = 1e-3;     // |λ| below which a mode is a coordinate the forces ignore [1/s]
 
 }  // namespace
 
@@ -48,12 +48,17 @@ ContactModel RunSettings::defaultContact() {
 
 namespace {
 
-// The run's track and the vehicle built on it at its start, in static equilibrium.
+constexpr double kZeroMode = 1e-3;  // |λ| below which a mode is a coordinate the forces ignore [1/s]
+
+// The run's track, the vehicle built on it in static equilibrium at its start, and the integrator
+// started there.
 struct RunModel {
     std::shared_ptr<Track> track;
     RailSystem system;
     std::unique_ptr<Vehicle> vehicle;
     double duration = 0.0;  // until the leading wheelset is 5 m before the end [s]
+    std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator;
+    std::unique_ptr<SimTK::TimeStepper> stepper;
 
     RunModel(const VehicleDescription& description, const RunSettings& run) : track(makeRunTrack(description, run)) {
         if (!(run.speed > 0.0)) throw Error("the speed must be positive", "", 0, "speed");
@@ -63,43 +68,57 @@ struct RunModel {
         system.system.realizeTopology();
         duration = (run.length - 2.0 * half - 10.0) / run.speed;
         if (duration <= 0.0) throw Error("the track is shorter than the vehicle", "", 0, "length");
+        integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system.system);
+        integrator->setAccuracy(run.accuracy);
+        stepper = std::make_unique<SimTK::TimeStepper>(system.system, *integrator);
+        stepper->initialize(vehicle->initialState());
     }
 
-    // Why the integration stopped at `state`, with the time and station.
-    std::string failure(const SimTK::State& state, const std::exception& e) const {
+    // Why the integration stopped, with the time and station.
+    std::string failure(const std::exception& e) const {
+        const SimTK::State& state = integrator->getState();
         char where[96];
         std::snprintf(where, sizeof where, "the run stopped at t = %.4f s (car body at %.2f m): ", state.getTime(),
                       vehicle->start() + vehicle->speed() * state.getTime());
         const auto derailed = vehicle->derailment(state);
         return where + (derailed ? *derailed : std::string(e.what()));
     }
-};
 
-std::string mobilityName(bool wheelset, int k) {
-    static const char* const names[6] = {"roll", "pitch", "yaw", "longitudinal", "lateral", "vertical"};
-    return wheelset && k == 1 ? "spin" : names[k];
-}
+    // "wheelset 2 spin 61 %, …": the bodies and mobilities that carry a mode.
+    std::string carriers(const LinearisedMode& mode) const {
+        static const char* const names[6] = {"roll", "pitch", "yaw", "longitudinal", "lateral", "vertical"};
+        std::string out;
+        for (const ModeShare& s : mode.shape) {
+            const SimTK::MobilizedBodyIndex body(s.body);
+            const auto& w = vehicle->wheelsets();
+            const bool wheelset = std::any_of(w.begin(), w.end(), [&](const VehicleWheelset& v) { return v.body.getMobilizedBodyIndex() == body; });
+            const std::string name = vehicle->bodyName(body);
+            char share[160];
+            std::snprintf(share, sizeof share, "%s%s %s %.0f %%", out.empty() ? "" : ", ", name.empty() ? "rail" : name.c_str(),
+                          wheelset && s.mobility == 1 ? "spin" : names[s.mobility], 100.0 * s.share);
+            out += share;
+        }
+        return out;
+    }
+};
 
 }  // namespace
 
 RunResult runVehicle(const VehicleDescription& description, const RunSettings& run) {
     RunModel model(description, run);
-    SimTK::RungeKuttaMersonIntegrator integrator(model.system.system);
-    integrator.setAccuracy(run.accuracy);
-    SimTK::TimeStepper stepper(model.system.system, integrator);
-    stepper.initialize(model.vehicle->initialState());
+    const SimTK::Integrator& integrator = *model.integrator;
     RunResult result;
     TimeHistory history(*model.vehicle);
     const auto wall = std::chrono::steady_clock::now();
     try {
         for (double t = run.sampleInterval; t <= model.duration + 1e-9; t += run.sampleInterval) {
-            stepper.stepTo(t);
+            model.stepper->stepTo(t);
             const SimTK::State& s = integrator.getState();
             model.system.system.realize(s, SimTK::Stage::Dynamics);
             history.sample(s);
         }
     } catch (const std::exception& e) {
-        result.failure = model.failure(integrator.getState(), e);
+        result.failure = model.failure(e);
     }
     result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
     result.csv = history.take();
@@ -114,29 +133,14 @@ RunResult runVehicle(const VehicleDescription& description, const RunSettings& r
 std::vector<VehicleMode> vehicleModes(const VehicleDescription& description, const RunSettings& run, double settle) {
     RunModel model(description, run);
     if (!(settle >= 0.0) || settle > model.duration) throw Error("the settling time must lie within the run", "", 0, "settle");
-    SimTK::RungeKuttaMersonIntegrator integrator(model.system.system);
-    integrator.setAccuracy(run.accuracy);
-    SimTK::TimeStepper stepper(model.system.system, integrator);
-    stepper.initialize(model.vehicle->initialState());
     try {
-        stepper.stepTo(settle);
+        model.stepper->stepTo(settle);
     } catch (const std::exception& e) {
-        throw Error(model.failure(integrator.getState(), e));
+        throw Error(model.failure(e));
     }
     std::vector<VehicleMode> out;
-    for (const LinearisedMode& m : linearisedModes(model.system.system, integrator.getState())) {
-        if (std::abs(m.eigenvalue) < kZeroMode) continue;
-        std::string carriedBy;
-        for (const ModeShare& s : m.shape) {
-            const std::string body = model.vehicle->bodyName(SimTK::MobilizedBodyIndex(s.body));
-            const bool wheelset = body.rfind("wheelset", 0) == 0;
-            char share[160];
-            std::snprintf(share, sizeof share, "%s%s %s %.0f %%", carriedBy.empty() ? "" : ", ",
-                          body.empty() ? "rail" : body.c_str(), mobilityName(wheelset, s.mobility).c_str(), 100.0 * s.share);
-            carriedBy += share;
-        }
-        out.push_back({m, carriedBy});
-    }
+    for (const LinearisedMode& m : linearisedModes(model.system.system, model.integrator->getState()))
+        if (std::abs(m.eigenvalue) >= kZeroMode) out.push_back({m, model.carriers(m)});
     return out;
 }
 
