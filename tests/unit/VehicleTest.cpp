@@ -100,6 +100,22 @@ TEST(VehicleFile, BadDataNamesFileLineAndField) {
     expectError(good + "<car-body mass=\"$nope\" inertia=\"1 1 1 kg*m^2\" height=\"1 m\"/>\n", 3, "mass");
     expectError(good + "<car-body mass=\"3 t\" inertia=\"1 1 kg*m^2\" height=\"1 m\"/>\n", 3, "inertia");
     expectError(good + "<car-body mass=\"3 t\" colour=\"red\" inertia=\"1 1 1 kg*m^2\" height=\"1 m\"/>\n", 3, "colour");
+    // The spin inertia factor: at least 1, and k·I_y within I_x + I_z (a rigid body's inertia).
+    const std::string wheelset = "<wheelset mass=\"1 t\" inertia=\"700 90 700 kg*m^2\" radius=\"0.46 m\" back-to-back=\"1.36 m\"";
+    expectError(wheelset + " spin-inertia-factor=\"0.5\"/>\n", 2, "spin-inertia-factor");
+    expectError(wheelset + " spin-inertia-factor=\"16\"/>\n", 2, "spin-inertia-factor");
+}
+
+TEST(VehicleFile, SpinInertiaFactorScalesTheWheelsetsSpinInertiaOnly) {
+    const VehicleDescription d = readVehicle(vehicleFile("freight-18-100.xml"));
+    EXPECT_EQ(d.wheelset.spinInertiaFactor, 4.0);
+    RailSystem system;
+    const RunSettings run;
+    const Vehicle v(system, d, makeRunTrack(d, run), run.contact, 12.0, run.speed);
+    system.system.realizeTopology();
+    const SimTK::MassProperties& m = v.wheelsets().front().body.getBody().getDefaultRigidBodyMassProperties();
+    EXPECT_DOUBLE_EQ(m.getUnitInertia().getMoments()[1] * m.getMass(), 4.0 * d.wheelset.body.inertia[1]);
+    EXPECT_DOUBLE_EQ(m.getUnitInertia().getMoments()[0] * m.getMass(), d.wheelset.body.inertia[0]);
 }
 
 TEST(Vehicle, IdentifierOverrideChangesTheStaticDeflection) {
