@@ -140,15 +140,14 @@ struct Evolution {
         return profiles[2 * a].points() == profiles[2 * b].points() && profiles[2 * a + 1].points() == profiles[2 * b + 1].points();
     }
     // Builds (or rebuilds) with `build` the tables that are their own source, in parallel, then
-    // gives every other one its source's with `share`.
+    // gives every other one its source's with `share`, also in parallel (each copy writes only
+    // its own table and reads a built one).
     template <class Build, class Share>
     static void buildTables(const std::vector<std::size_t>& source, Build&& build, Share&& share) {
-        std::vector<std::size_t> own;
-        for (std::size_t n = 0; n < source.size(); ++n)
-            if (source[n] == n) own.push_back(n);
+        std::vector<std::size_t> own, shared;
+        for (std::size_t n = 0; n < source.size(); ++n) (source[n] == n ? own : shared).push_back(n);
         tbb::parallel_for(std::size_t(0), own.size(), [&](std::size_t m) { build(own[m]); });
-        for (std::size_t n = 0; n < source.size(); ++n)
-            if (source[n] != n) share(n, source[n]);
+        tbb::parallel_for(std::size_t(0), shared.size(), [&](std::size_t m) { share(shared[m], source[shared[m]]); });
     }
 
     void buildContacts() {
