@@ -20,16 +20,9 @@ Profile syntheticWornR65() {
         const double angle = std::abs(std::atan2(n.y(), -n.x()) - M_PI / 4);
         if (n.x() < 0.0 && angle < bestAngle) bestAngle = angle, corner = s;
     }
-    WearHistogram h(rail.length(), 1e-3);
-    for (std::size_t i = 0; i < h.bins(); ++i) {
-        const double s = h.centre(i);
-        const double depth = 3e-3 * std::exp(-0.5 * std::pow((s - corner) / 5e-3, 2)) +
-                             0.5e-3 * std::exp(-0.5 * std::pow((s - top) / 15e-3, 2));
-        h.add(s, depth * h.width());
-    }
     ProfileWearOptions o;
     o.degeneration = DegenerationPolicy::RollBack;
-    Profile worn = wearRailProfile(rail, WearDistribution(h), 1.0, o).profile;
+    Profile worn = wearRailByGaussians(rail, {{corner, 3e-3, 5e-3}, {top, 0.5e-3, 15e-3}}, 1e-3, o).profile;
     worn.setName("R65-worn (synthetic)");
     return worn;
 }

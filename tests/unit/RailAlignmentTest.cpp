@@ -11,7 +11,6 @@
 #include "railwear/wear/ControlParameters.h"
 #include "railwear/wear/ProfileWear.h"
 #include "railwear/wear/RailAlignment.h"
-#include "railwear/wear/WearHistogram.h"
 
 using namespace railwear;
 
@@ -27,14 +26,7 @@ Profile measuredAs(const Profile& p, double angle, const Eigen::Vector2d& offset
 Profile worn60E1() {
     const Profile rail = make60E1();
     const double top = *rail.arcAtLateral(0.0), corner = *rail.arcAtLateral(-33e-3);
-    WearHistogram h(rail.length(), 0.5e-3);
-    for (std::size_t i = 0; i < h.bins(); ++i) {
-        const double s = h.centre(i);
-        const double depth = 0.6e-3 * std::exp(-0.5 * std::pow((s - top) / 8e-3, 2)) +
-                             2e-3 * std::exp(-0.5 * std::pow((s - corner) / 4e-3, 2));
-        h.add(s, depth * h.width());
-    }
-    return wearRailProfile(rail, WearDistribution(h), 1.0, {}).profile;
+    return wearRailByGaussians(rail, {{top, 0.6e-3, 8e-3}, {corner, 2e-3, 4e-3}}, 0.5e-3).profile;
 }
 
 }  // namespace

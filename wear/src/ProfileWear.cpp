@@ -7,6 +7,7 @@
 #include <string>
 
 #include "railwear/contact/Error.h"
+#include "railwear/wear/WearHistogram.h"
 
 namespace railwear {
 namespace {
@@ -147,6 +148,18 @@ WornProfile wearRailProfile(const Profile& rail, const WearDistribution& w, doub
                             const ProfileWearOptions& o) {
     if (!(sectionLength > 0.0)) throw Error("the wear section length must be positive", "", 0, "L");
     return wear(rail, w, [sectionLength](const Eigen::Vector2d&) { return sectionLength; }, o);
+}
+
+WornProfile wearRailByGaussians(const Profile& rail, const std::vector<GaussianWear>& bumps, double binWidth,
+                                const ProfileWearOptions& options) {
+    WearHistogram h(rail.length(), binWidth);
+    for (std::size_t i = 0; i < h.bins(); ++i) {
+        const double s = h.centre(i);
+        double depth = 0.0;
+        for (const GaussianWear& b : bumps) depth += b.depth * std::exp(-0.5 * std::pow((s - b.centre) / b.sigma, 2));
+        h.add(s, depth * h.width());
+    }
+    return wearRailProfile(rail, WearDistribution(h), 1.0, options);
 }
 
 }  // namespace railwear

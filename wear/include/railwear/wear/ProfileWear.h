@@ -44,4 +44,14 @@ WornProfile wearWheelProfile(const Profile& wheel, const WearDistribution& wear,
 WornProfile wearRailProfile(const Profile& rail, const WearDistribution& wear, double sectionLength,
                             const ProfileWearOptions& options = {});
 
+/// A bump of wear along a profile's arc: volume per unit arc length, over a unit section length,
+/// depth·exp(−½·((s − centre)/σ)²) [m].
+struct GaussianWear {
+    double centre, depth, sigma;
+};
+/// A rail worn by a sum of such bumps (a synthetic worn rail): booked into a histogram of
+/// `binWidth` along the rail's arc, in the bumps' order, and applied over a unit section length.
+WornProfile wearRailByGaussians(const Profile& rail, const std::vector<GaussianWear>& bumps, double binWidth,
+                                const ProfileWearOptions& options = {});
+
 }  // namespace railwear
