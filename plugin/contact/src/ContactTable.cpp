@@ -67,12 +67,15 @@ void ContactTable::rebuildRow(const WheelsetContactGeometry& geometry, std::size
     pool.clear();
     ContactWorkspace ws;
     WheelsetContact contact;
-    // March outwards from the centre so that each node starts from its neighbour's roll.
+    // March outwards from the centre, so that the nodes nearer the centre are solved first.
     for (int m = 0; m < ny; ++m) {
         const int i = m <= centre ? centre - m : m;
         if (i < first_[j] || i > last_[j]) continue;  // beyond where a wheel left its rail
-        const int neighbour = m == 0 ? -1 : (m <= centre ? i + 1 : i - 1);
-        const double guess = neighbour < 0 ? 0.0 : nodes_[j * ny + neighbour].pose.roll;
+        // Each node starts from the roll of the nodes before it, extrapolated.
+        const int inward = m <= centre ? 1 : -1;
+        double guess = 0.0;
+        if (m > 0) guess = nodes_[j * ny + i + inward].pose.roll;
+        if (m > 1) guess = 2.0 * guess - nodes_[j * ny + i + 2 * inward].pose.roll;
         const double y = -options_.lateralRange + i * lateralStep_;
         WheelsetPose pose;
         try {

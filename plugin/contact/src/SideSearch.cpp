@@ -3,6 +3,7 @@
 #include "SmallSort.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -23,6 +24,20 @@ int ceilInt(double x) {
 }
 
 double lerp(double a, double b, double f) { return a + f * (b - a); }
+
+// The first index of the lowest finite value in [first, last), −1 if there is none: the minimum
+// in four lanes, which vectorise, then its first place. A running arg-min waits on every compare.
+int lowest(const double* __restrict d, std::size_t first, std::size_t last) {
+    std::array<double, 4> lane{kInf, kInf, kInf, kInf};
+    std::size_t i = first;
+    for (; i + 4 <= last; i += 4)
+        for (int k = 0; k < 4; ++k) lane[k] = d[i + k] < lane[k] ? d[i + k] : lane[k];
+    double value = std::min(std::min(lane[0], lane[1]), std::min(lane[2], lane[3]));
+    for (; i < last; ++i) value = d[i] < value ? d[i] : value;
+    if (!(value < kInf)) return -1;
+    for (i = first; d[i] != value;) ++i;
+    return static_cast<int>(i);
+}
 
 struct Basin {
     int minimum, low, high;  // sample indices
@@ -124,8 +139,9 @@ int buildSeparation(const ContactPointGeometry& c, Basin basin, const WheelLocus
         const double lo = std::min(ea, eb), hi = std::max(ea, eb);
         const int a = std::max(k0, ceilInt(lo * inverseStep));
         const int b = std::min(k1, floorInt(hi * inverseStep));
+        const double perEta = hi > lo ? 1.0 / (eb - ea) : 0.0;
         for (int k = a; k <= b; ++k) {
-            const double f = hi > lo ? (k * step - ea) / (eb - ea) : 0.0;
+            const double f = (k * step - ea) * perEta;
             keep(k - k0, lerp(za, zb, f), f);
         }
     };
@@ -172,12 +188,11 @@ int buildSeparation(const ContactPointGeometry& c, Basin basin, const WheelLocus
         qa = qb;
     }
     // Keep the run around the minimum where the separation stays below separationMax.
-    int best = -1;
     for (int k = 0; k < count; ++k) {
         const bool both = ws.nodeWheel[k] < kInf && ws.nodeRail[k] > -kInf;
         ws.nodeWheel[k] = both ? ws.nodeWheel[k] - ws.nodeRail[k] : kInf;
-        if (both && (best < 0 || ws.nodeWheel[k] < ws.nodeWheel[best])) best = k;
     }
+    const int best = lowest(ws.nodeWheel.data(), 0, count);
     if (best < 0) return 0;
     const double hMin = ws.nodeWheel[best];
     int lo = best, hi = best;
@@ -289,10 +304,7 @@ int computeLocus(const WheelSurface& wheel, const RailSurface& rail, const SideP
     const LocusFrame f{cy, -sy * cr, sy * sr, sy, cy * cr, -cy * sr, sr, cr, p.y, p.z, sy * cr, rho, cy / rho, -sy * sr / rho};
     locusPoints(wheel.samples().data(), first, last, f, L.x.data(), L.y.data(), L.z.data(), L.gap.data());
     locusGaps(rail.heightGrid(), rail.heights(), first, last, L.y.data(), L.z.data(), L.gap.data());
-    int best = -1;
-    for (std::size_t i = first; i < last; ++i)
-        if (L.gap[i] < kInf && (best < 0 || L.gap[i] < L.gap[best])) best = static_cast<int>(i);
-    return best;
+    return lowest(L.gap.data(), first, last);
 }
 
 RefinedMinimum refineMinimum(const WheelLocus& L, int i) {
