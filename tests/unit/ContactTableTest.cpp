@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 
 #include "railwear/contact/ContactTable.h"
+#include "railwear/contact/Error.h"
 #include "railwear/contact/ProfileIO.h"
 #include "railwear/contact/StandardProfiles.h"
 #include "railwear/contact/WheelRailContact.h"
@@ -271,6 +274,49 @@ TEST(ContactTable, RebuildPicksUpAWornProfile) {
     ASSERT_TRUE(f.table.lookup(1.0e-3, 0.0, n));
     EXPECT_LT(closest(a, Side::Left).geometry.rollingRadius,
               closest(n, Side::Left).geometry.rollingRadius - 0.3e-3);
+}
+
+TEST(ContactTable, ARebuildLeavesTheRowsNoLookUpNeededForLater) {
+    // After a rebuild only the first two yaw rows and those prepare() noted are recomputed; the
+    // others wait for prepare(), then agree bit for bit with a table built at once, also when
+    // several threads prepare the same row together.
+    Fixture& f = fixture();
+    std::vector<Eigen::Vector2d> pts = f.wheel.points();
+    for (auto& p : pts)  // a worn tread, 0.2 mm deep
+        if (p.x() > -0.030) p.y() += 0.2e-3 * std::min(1.0, (p.x() + 0.030) / 0.01);
+    Profile worn(ProfileKind::Wheel, pts, "worn");
+    worn.setFlangeBack(-0.070);
+    WheelsetContactGeometry g = f.geometry;
+    g.setWheelProfile(Side::Left, worn);
+    const ContactTable::Options o{15e-3, 151, {0.0, 0.005, 0.010, 0.020}, 3e-3};
+    const ContactTable fresh(g, o);
+    ContactTable t(f.geometry, o);
+    t.prepare(f.geometry, 0.007);  // needs the 5 and 10 mrad rows
+    t.rebuild(g);
+    WheelsetContact a, b;
+    auto same = [&](double y, double yaw) {
+        ASSERT_TRUE(t.lookup(y, yaw, a));
+        ASSERT_TRUE(fresh.lookup(y, yaw, b));
+        EXPECT_EQ(a.pose.roll, b.pose.roll) << "y " << y << " yaw " << yaw;
+        EXPECT_EQ(closest(a, Side::Left).geometry.rollingRadius, closest(b, Side::Left).geometry.rollingRadius);
+        EXPECT_EQ(closest(a, Side::Left).separation.separation(1e-3), closest(b, Side::Left).separation.separation(1e-3));
+    };
+    same(2e-3, 0.007);  // rebuilt at once
+    EXPECT_THROW(t.lookup(2e-3, 0.015, a), Error);  // the 20 mrad row waits
+    std::vector<double> rolls(8);
+    tbb::parallel_for(0, 8, [&](int k) {
+        t.prepare(g, 0.015);
+        WheelsetContact c;
+        if (t.lookup(-4e-3 + k * 1e-3, 0.015, c)) rolls[k] = c.pose.roll;
+    });
+    for (int k = 0; k < 8; ++k) {
+        ASSERT_TRUE(fresh.lookup(-4e-3 + k * 1e-3, 0.015, b));
+        EXPECT_EQ(rolls[k], b.pose.roll) << k;
+    }
+    same(5e-3, 0.018);
+    // Needed since the last rebuild: the next one recomputes them at once.
+    t.rebuild(g);
+    same(-3e-3, 0.015);
 }
 
 // A table of two wheels worn as `file` (tests/data) against the synthetic worn R65 and an R65

@@ -93,6 +93,7 @@ void WheelsetTrackContact::setWheelProfilesFrom(const WheelsetTrackContact& othe
     if (!sharesRailsWith(other))
         throw Error("wheel profiles and their table are taken only from a wheelset with the same rails, wheel "
                     "mountings, dimensions, gauge and table options");
+    other.table_.noteNeedsOf(table_);  // this section's look-ups: other's next rebuild computes them
     geometry_ = other.geometry_;
     table_ = other.table_;
 }
@@ -147,6 +148,7 @@ void WheelsetTrackContact::locate(const Eigen::Matrix3d& rotation, const Eigen::
         // Against a rail that rolls on its own, the wheelset's roll relative to it departs from
         // the rigid one by milliradians: the table entry is the one where the wheel lies across
         // the rail as the rolled wheel does.
+        table_.prepare(geometry_, pose.yaw);
         if (!table_.lookupAligned(pose, geometry_.dimensions().nominalRadius, out.contact[k]))
             throw Error("at station " + std::to_string(out.placement.s) + " m the wheelset is " +
                         mm(pose.y) + " off the " + toString(side) +

@@ -38,44 +38,75 @@ ContactTable& ContactTable::operator=(const ContactTable& other) {
     lateralStep_ = other.lateralStep_;
     separationStep_ = other.separationStep_;
     absentGap_ = other.absentGap_;
-    first_ = other.first_;
-    last_ = other.last_;
-    nodes_ = other.nodes_;
-    pools_.resize(other.pools_.size());
-    for (std::size_t j = 0; j < pools_.size(); ++j) {
-        reserveWithRoom(pools_[j], other.pools_[j].size());
-        pools_[j].assign(other.pools_[j].begin(), other.pools_[j].end());
+    states_ = other.states_;
+    rows_.resize(other.rows_.size());
+    for (std::size_t j = 0; j < rows_.size(); ++j) {
+        if (!states_[j].built) continue;  // built when needed, from this table's geometry
+        Row& row = rows_[j];
+        const Row& from = other.rows_[j];
+        row.first = from.first;
+        row.last = from.last;
+        row.nodes = from.nodes;
+        reserveWithRoom(row.pool, from.pool.size());
+        row.pool.assign(from.pool.begin(), from.pool.end());
     }
     return *this;
 }
 
 void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
-    const int ny = options_.lateralNodes;
-    lateralStep_ = 2.0 * options_.lateralRange / (ny - 1);
+    lateralStep_ = 2.0 * options_.lateralRange / (options_.lateralNodes - 1);
     separationStep_ = geometry.options().separationStep;
     absentGap_ = geometry.options().candidateGapLimit;
-    nodes_.assign(static_cast<std::size_t>(ny) * options_.yawNodes.size(), Node{});
-    pools_.resize(options_.yawNodes.size());
-    first_.assign(options_.yawNodes.size(), 0);
-    last_.assign(options_.yawNodes.size(), ny - 1);
-    tbb::parallel_for(std::size_t(0), options_.yawNodes.size(), [&](std::size_t j) { rebuildRow(geometry, j); });
+    const std::size_t n = options_.yawNodes.size();
+    rows_.resize(n);
+    states_.resize(n);
+    std::vector<std::size_t> now;
+    for (std::size_t j = 0; j < n; ++j) {
+        if (j < 2 || states_[j].needed) now.push_back(j);  // a look-up at zero yaw reads rows 0 and 1
+        states_[j].built = false;
+        states_[j].needed = false;
+    }
+    tbb::parallel_for(std::size_t(0), now.size(), [&](std::size_t m) { buildRow(geometry, now[m]); });
+    for (std::size_t j : now) states_[j].built = true;
 }
 
-void ContactTable::rebuildRow(const WheelsetContactGeometry& geometry, std::size_t j) {
+void ContactTable::prepare(const WheelsetContactGeometry& geometry, double yaw) const {
+    const auto [j, j1] = bracket(yaw);
+    for (std::size_t r : {j, j1}) {
+        RowState& state = states_[r];
+        if (!state.needed.load(std::memory_order_relaxed)) state.needed.store(true, std::memory_order_relaxed);
+        if (state.built.load(std::memory_order_acquire)) continue;
+        const std::lock_guard<std::mutex> hold(state.lock);
+        if (state.built.load(std::memory_order_relaxed)) continue;  // another thread built it meanwhile
+        buildRow(geometry, r);
+        state.built.store(true, std::memory_order_release);
+    }
+}
+
+void ContactTable::noteNeedsOf(const ContactTable& copy) const {
+    for (std::size_t j = 0; j < states_.size() && j < copy.states_.size(); ++j)
+        if (copy.states_[j].needed.load(std::memory_order_relaxed)) states_[j].needed.store(true, std::memory_order_relaxed);
+}
+
+void ContactTable::buildRow(const WheelsetContactGeometry& geometry, std::size_t j) const {
     const int ny = options_.lateralNodes, centre = ny / 2;
-    std::vector<SeparationNode>& pool = pools_[j];
+    Row& row = rows_[j];
+    row.nodes.assign(ny, Node{});
+    row.first = 0;
+    row.last = ny - 1;
+    std::vector<SeparationNode>& pool = row.pool;
     pool.clear();
     ContactWorkspace ws;
     WheelsetContact contact;
     // March outwards from the centre, so that the nodes nearer the centre are solved first.
     for (int m = 0; m < ny; ++m) {
         const int i = m <= centre ? centre - m : m;
-        if (i < first_[j] || i > last_[j]) continue;  // beyond where a wheel left its rail
+        if (i < row.first || i > row.last) continue;  // beyond where a wheel left its rail
         // Each node starts from the roll of the nodes before it, extrapolated.
         const int inward = m <= centre ? 1 : -1;
         double guess = 0.0;
-        if (m > 0) guess = nodes_[j * ny + i + inward].pose.roll;
-        if (m > 1) guess = 2.0 * guess - nodes_[j * ny + i + 2 * inward].pose.roll;
+        if (m > 0) guess = row.nodes[i + inward].pose.roll;
+        if (m > 1) guess = 2.0 * guess - row.nodes[i + 2 * inward].pose.roll;
         const double y = -options_.lateralRange + i * lateralStep_;
         WheelsetPose pose;
         try {
@@ -84,11 +115,11 @@ void ContactTable::rebuildRow(const WheelsetContactGeometry& geometry, std::size
             // Far out a wheel climbs off its rail: at this yaw the table ends there (a lookup
             // beyond is a derailment). Near the centre the profiles cannot be in contact at all.
             if (std::abs(y) < kMinimumRange) throw;
-            (i < centre ? first_[j] : last_[j]) = i < centre ? i + 1 : i - 1;
+            (i < centre ? row.first : row.last) = i < centre ? i + 1 : i - 1;
             continue;
         }
         geometry.evaluate(pose, contact, ws);
-        Node& n = nodes_[j * ny + i];
+        Node& n = row.nodes[i];
         n.pose = pose;
         for (int s = 0; s < 2; ++s) {
             const SideContact& sc = contact.sides[s];
@@ -135,21 +166,33 @@ struct Identity {
 
 }  // namespace
 
+std::pair<std::size_t, std::size_t> ContactTable::bracket(double yaw) const {
+    const auto& yn = options_.yawNodes;
+    const double a = std::min(std::abs(yaw), yn.back());
+    std::size_t j = 0;
+    while (j + 2 < yn.size() && a > yn[j + 1]) ++j;
+    return {j, yn.size() > 1 ? j + 1 : j};
+}
+
 ContactTable::YawRows ContactTable::yawRows(double yaw) const {
     // Interpolate in yaw² between the bracketing |yaw| nodes, and in yaw for odd quantities.
     const auto& yn = options_.yawNodes;
-    const double a = std::min(std::abs(yaw), yn.back());
+    const auto [j, j1] = bracket(yaw);
+    for (std::size_t r : {j, j1})
+        if (!states_[r].built.load(std::memory_order_acquire))
+            throw Error("contact table: the yaw row at " + std::to_string(1e3 * yn[r]) +
+                        " mrad waits for prepare() since the last rebuild");
     YawRows r;
-    while (r.j + 2 < static_cast<int>(yn.size()) && a > yn[r.j + 1]) ++r.j;
-    r.j1 = yn.size() > 1 ? r.j + 1 : r.j;
-    if (yn.size() > 1) {
-        const double lo = yn[r.j], hi = yn[r.j + 1];
+    r.j = static_cast<int>(j);
+    r.j1 = static_cast<int>(j1);
+    if (j1 > j) {
+        const double a = std::min(std::abs(yaw), yn.back()), lo = yn[j], hi = yn[j1];
         r.v = (a * a - lo * lo) / (hi * hi - lo * lo);
         r.vOdd = (a - lo) / (hi - lo);
     }
     // Lateral: inside the range both rows cover.
-    r.first = std::max(first_[r.j], first_[r.j1]);
-    r.last = std::min(last_[r.j], last_[r.j1]);
+    r.first = std::max(rows_[j].first, rows_[j1].first);
+    r.last = std::min(rows_[j].last, rows_[j1].last);
     return r;
 }
 
@@ -224,7 +267,7 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
         const SeparationNode* pool;  // of its yaw row
         double weight, oddWeight;
     };
-    const SeparationNode *pool = pools_[j].data(), *pool1 = pools_[j1].data();
+    const SeparationNode *pool = rows_[j].pool.data(), *pool1 = rows_[j1].pool.data();
     std::array<Source, 4> sources{{{&node(i, j), pool, (1 - w) * (1 - v), (1 - w) * (1 - vOdd)},
                                    {&node(i + 1, j), pool, w * (1 - v), w * (1 - vOdd)},
                                    {&node(i, j1), pool1, (1 - w) * v, (1 - w) * vOdd},

@@ -111,7 +111,8 @@ public:
     bool sharesRailsWith(const WheelsetTrackContact& other) const;
     /// Takes the wheel profiles and the table of `other`, which shares this one's rails: the
     /// same as setWheelProfiles with other's profiles, with a copy of its table instead of a
-    /// rebuild. @throws Error if the rails differ.
+    /// rebuild. Notes on other's table the yaw rows this section's look-ups needed, so that its
+    /// next rebuild computes them at once. @throws Error if the rails differ.
     void setWheelProfilesFrom(const WheelsetTrackContact& other);
 
     /// Replace a worn profile and rebuild the table (mountings stay those of the new profiles).

@@ -5,6 +5,11 @@
 /// contact data up instead of searching. It depends only on the profiles and is rebuilt when
 /// one of them changes (every wear step).
 ///
+/// A rebuild recomputes at once the yaw rows that look-ups needed since the previous one (a
+/// wheelset on tangent track keeps within the first two); the others are recomputed when a
+/// look-up first needs them (prepare()). A row's content depends only on the profiles, not on
+/// when or by which thread it is built.
+///
 /// Lookup interpolates linearly in y and in yaw² (the cross-section geometry is even in yaw;
 /// the longitudinal contact position is odd and changes sign with it). Contact points of
 /// neighbouring nodes are matched by their position on the rail; separation functions are
@@ -19,6 +24,8 @@
 /// across the rail where the rolled wheel does, so that first order is left mainly the tilt and
 /// the height (and a lateral rest of about (r_contact − r)·Δφ).
 
+#include <atomic>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -54,27 +61,38 @@ public:
     /// one another again and again differ a little in size.
     ContactTable& operator=(const ContactTable& other);
 
-    /// Recomputes every node from the geometry's current profiles (in the same storage). The yaw
-    /// rows are independent (each is marched from the centre outwards, a node starting from its
-    /// neighbour's roll) and are built in parallel, each into its own storage: the result does
-    /// not depend on the thread count.
+    /// Recomputes the nodes from the geometry's current profiles (in the same storage): at once
+    /// the first two yaw rows and those that look-ups needed since the last rebuild (after
+    /// construction: every row), in parallel, each into its own storage; the others when
+    /// prepare() first needs them. Each row is marched from the centre outwards, a node starting
+    /// from the rolls of the two nodes inside it.
     void rebuild(const WheelsetContactGeometry& geometry);
+
+    /// Builds the yaw rows that a look-up at `yaw` reads where a rebuild left them for later,
+    /// from `geometry` (the one the table was last rebuilt from), and notes them as needed, so
+    /// that the next rebuild recomputes them at once. Several threads may call it at once.
+    void prepare(const WheelsetContactGeometry& geometry, double yaw) const;
+
+    /// Notes as needed the yaw rows that `copy` (a copy of this table serving another section)
+    /// needed, so that this table's next rebuild computes them at once for the next copy.
+    void noteNeedsOf(const ContactTable& copy) const;
 
     /// Rigid-contact geometry at lateral displacement y and yaw. Returns false outside the
     /// table's lateral range (yaw beyond the last node is clamped to it). Where the rigid
     /// contact cannot be found far out (a wheel climbing off its rail), the range ends before.
+    /// @throws Error if a yaw row it reads waits for prepare().
     bool lookup(double y, double yaw, WheelsetContact& out) const;
 
     /// The rigid-contact geometry whose wheels lie across their rails where those of `pose` do:
     /// at y' with y' + r·φ_rigid(y') = y + r·φ (r the wheels' nominal rolling radius [m]), so
     /// that a roll of `pose` away from the rigid one is left as a tilt. Returns false where y'
-    /// is outside the table's range.
+    /// is outside the table's range. @throws Error if a yaw row it reads waits for prepare().
     bool lookupAligned(const WheelsetPose& pose, double radius, WheelsetContact& out) const;
 
     /// The lateral range covered at zero yaw: the options' range, less where a wheel climbed
     /// off its rail (at larger yaw it may end sooner).
-    double lateralMin() const { return -options_.lateralRange + first_.front() * lateralStep_; }
-    double lateralMax() const { return -options_.lateralRange + last_.front() * lateralStep_; }
+    double lateralMin() const { return -options_.lateralRange + rows_.front().first * lateralStep_; }
+    double lateralMax() const { return -options_.lateralRange + rows_.front().last * lateralStep_; }
     const Options& options() const { return options_; }
 
 private:
@@ -95,6 +113,25 @@ private:
         std::array<int, 2> count{};
         std::array<std::array<NodePoint, kMaxContactPoints>, 2> points;
     };
+    /// One yaw row: its nodes, their separation functions and the lateral nodes it covers.
+    struct Row {
+        std::vector<Node> nodes;
+        std::vector<SeparationNode> pool;
+        int first = 0, last = 0;  // valid lateral nodes
+    };
+    /// Whether a row is built from the current profiles, and whether a look-up needed it since
+    /// the last rebuild. Copies carry the flags; each table has its own locks.
+    struct RowState {
+        std::atomic<bool> built{false}, needed{true};
+        std::mutex lock;
+        RowState() = default;
+        RowState(const RowState& o) : built(o.built.load()), needed(o.needed.load()) {}
+        RowState& operator=(const RowState& o) {
+            built = o.built.load();
+            needed = o.needed.load();
+            return *this;
+        }
+    };
     /// The yaw rows that (|yaw|) falls between, their weights (in yaw² for even quantities, in
     /// yaw for odd ones) and the lateral nodes both rows cover.
     struct YawRows {
@@ -108,6 +145,8 @@ private:
         int i = 0;
         double w = 0.0;
     };
+    /// The yaw rows that |yaw| falls between (the same row twice at and beyond the ends).
+    std::pair<std::size_t, std::size_t> bracket(double yaw) const;
     YawRows yawRows(double yaw) const;
     std::optional<Cell> cell(const YawRows& rows, double y) const;
     /// A pose field of yaw rows `r` at lateral node i, and blended over the cell's four nodes.
@@ -116,11 +155,9 @@ private:
     /// The cell of lookupAligned()'s y' (computed once for its yaw rows), and the blend of a cell.
     std::optional<Cell> alignedCell(const WheelsetPose& pose, double radius) const;
     void fill(const Cell& c, double y, double yaw, WheelsetContact& out) const;
-    void rebuildRow(const WheelsetContactGeometry& geometry, std::size_t row);
+    void buildRow(const WheelsetContactGeometry& geometry, std::size_t row) const;
 
-    const Node& node(int lateral, int yaw) const {
-        return nodes_[static_cast<std::size_t>(yaw) * options_.lateralNodes + lateral];
-    }
+    const Node& node(int lateral, int yaw) const { return rows_[yaw].nodes[lateral]; }
 
     /// Within this of the centre every node must solve [m].
     static constexpr double kMinimumRange = 3e-3;
@@ -128,9 +165,9 @@ private:
     Options options_;
     double lateralStep_ = 0.0, separationStep_ = 0.0;
     double absentGap_ = 1e-3;  // the gap of a point where a node lacks it [m]
-    std::vector<int> first_, last_;  // valid lateral nodes of each yaw row
-    std::vector<Node> nodes_;
-    std::vector<std::vector<SeparationNode>> pools_;  // per yaw row: its nodes' separation functions
+    // Mutable: prepare() builds rows that a rebuild left for later, under their RowState's lock.
+    mutable std::vector<Row> rows_;
+    mutable std::vector<RowState> states_;
 };
 
 /// Normal interpenetration of a contact point for the actual pose, to first order in the
