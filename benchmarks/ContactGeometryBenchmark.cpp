@@ -37,7 +37,10 @@ BENCHMARK(TableLookup)->Arg(0)->Arg(1)->ArgName("yawed");
 
 void TableRebuild(benchmark::State& state) {
     ContactTable table(geometry(), tableOptions(state.range(0) != 0));
-    for (auto _ : state) table.rebuild(geometry());
+    for (auto _ : state) {
+        table.prepare(geometry(), 0.015);  // every row needed
+        table.rebuild(geometry());
+    }
     state.counters["nodes"] = static_cast<double>(table.options().lateralNodes * table.options().yawNodes.size());
 }
 BENCHMARK(TableRebuild)->Arg(0)->Arg(1)->ArgName("yawNodes3")->Unit(benchmark::kMillisecond);
