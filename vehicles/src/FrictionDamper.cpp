@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "StationPair.h"
+
 namespace railwear {
 namespace {
 
@@ -33,14 +35,12 @@ public:
         return p_.coefficient * std::abs(normal_.getForce(s)[axis_]) * (p_.yaw ? p_.radius : 1.0);
     }
 
+    detail::StationPair stations(const SimTK::State& s) const { return {a_, b_, stationA_, stationB_, s}; }
+
     // Sliding velocity (yaw: rate) of B relative to A in A's axes, inactive axes zero.
-    SimTK::Vec3 sliding(const SimTK::State& s) const {
-        const SimTK::Rotation& R = a_.getBodyRotation(s);
-        if (p_.yaw) return {0.0, 0.0, (~R * (b_.getBodyAngularVelocity(s) - a_.getBodyAngularVelocity(s)))[2]};
-        const SimTK::Vec3 pa = a_.findStationLocationInGround(s, stationA_);
-        const SimTK::Vec3 pb = b_.findStationLocationInGround(s, stationB_);
-        SimTK::Vec3 v = ~R * (b_.findStationVelocityInGround(s, stationB_) - a_.findStationVelocityInGround(s, stationA_) -
-                              a_.getBodyAngularVelocity(s) % (pb - pa));
+    SimTK::Vec3 sliding(const detail::StationPair& p) const {
+        if (p_.yaw) return {0.0, 0.0, p.relativeAngularVelocity()[2]};
+        SimTK::Vec3 v = p.deflectionRate();
         for (int i = 0; i < 3; ++i)
             if (!p_.axes[i]) v[i] = 0.0;
         return v;
@@ -59,20 +59,15 @@ public:
 
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-        const SimTK::Vec3 f = a_.getBodyRotation(s) * force(s);
-        if (p_.yaw) {
-            b_.applyBodyTorque(s, f, bodyForces);
-            a_.applyBodyTorque(s, -f, bodyForces);
-            return;
-        }
-        const SimTK::Vec3 pb = b_.findStationLocationInGround(s, stationB_);
-        b_.applyForceToBodyPoint(s, stationB_, f, bodyForces);
-        a_.applyForceToBodyPoint(s, a_.findStationAtGroundPoint(s, pb), -f, bodyForces);
+        const detail::StationPair p = stations(s);
+        const SimTK::Vec3 f = p.rotationA() * force(s);
+        if (p_.yaw) p.applyTorque(f, bodyForces);
+        else p.applyForce(f, bodyForces);
     }
 
     void realizeAcceleration(const SimTK::State& s) const override {
         // Dahl: ż = v − |v|·z/z_max.
-        const SimTK::Vec3 v = sliding(s), z = bristle(s);
+        const SimTK::Vec3 v = sliding(stations(s)), z = bristle(s);
         const double reach = std::max(limit(s) / p_.stickStiffness, p_.yaw ? kMinimumReach / std::max(p_.radius, 1e-3) : kMinimumReach);
         const SimTK::Vec3 zdot = v - (v.norm() / reach) * z;
         SimTK::Vector& out = forces_.updZDot(s);

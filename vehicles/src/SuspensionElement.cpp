@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "StationPair.h"
+
 namespace railwear {
 
 double AxisCharacteristic::spring(double d) const {
@@ -28,52 +30,39 @@ public:
         : a_(a), b_(b), stationA_(sa), stationB_(sb), axes_(axes), rotational_(rotational) {}
 
     // Small relative rotation of B in A's axes (from the skew part of R_AB).
-    SimTK::Vec3 tilt(const SimTK::State& s) const {
-        const SimTK::Rotation R = ~a_.getBodyRotation(s) * b_.getBodyRotation(s);
+    static SimTK::Vec3 tilt(const detail::StationPair& p) {
+        const SimTK::Rotation R = p.relativeRotation();
         return 0.5 * SimTK::Vec3(R[2][1] - R[1][2], R[0][2] - R[2][0], R[1][0] - R[0][1]);
     }
     bool rotates() const { return rotational_[0] != 0.0 || rotational_[1] != 0.0 || rotational_[2] != 0.0; }
 
-    // Deflection and its rate in A's axes.
-    void kinematics(const SimTK::State& s, SimTK::Vec3& d, SimTK::Vec3& rate) const {
-        const SimTK::Vec3 pa = a_.findStationLocationInGround(s, stationA_);
-        const SimTK::Vec3 pb = b_.findStationLocationInGround(s, stationB_);
-        const SimTK::Vec3 va = a_.findStationVelocityInGround(s, stationA_);
-        const SimTK::Vec3 vb = b_.findStationVelocityInGround(s, stationB_);
-        const SimTK::Rotation& R = a_.getBodyRotation(s);
-        d = ~R * (pb - pa);
-        // Rate of the deflection as seen in A (the rotation of A's axes does not deflect).
-        rate = ~R * (vb - va - a_.getBodyAngularVelocity(s) % (pb - pa));
-    }
+    detail::StationPair stations(const SimTK::State& s) const { return {a_, b_, stationA_, stationB_, s}; }
 
-    SimTK::Vec3 force(const SimTK::State& s) const {
-        SimTK::Vec3 d, rate;
-        kinematics(s, d, rate);
+    // In A's axes.
+    SimTK::Vec3 force(const detail::StationPair& p) const {
+        const SimTK::Vec3 d = p.deflection(), rate = p.deflectionRate();
         return {axes_[0].force(d[0], rate[0]), axes_[1].force(d[1], rate[1]), axes_[2].force(d[2], rate[2])};
     }
+    SimTK::Vec3 force(const SimTK::State& s) const { return force(stations(s)); }
 
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-        const SimTK::Vec3 f = a_.getBodyRotation(s) * force(s);
+        const detail::StationPair p = stations(s);
         // Both act at B's station (the springs' common point).
-        const SimTK::Vec3 pb = b_.findStationLocationInGround(s, stationB_);
-        b_.applyForceToBodyPoint(s, stationB_, f, bodyForces);
-        a_.applyForceToBodyPoint(s, a_.findStationAtGroundPoint(s, pb), -f, bodyForces);
+        p.applyForce(p.rotationA() * force(p), bodyForces);
         if (rotates()) {
-            const SimTK::Vec3 t = tilt(s);
-            const SimTK::Vec3 m = a_.getBodyRotation(s) *
-                                  SimTK::Vec3(-rotational_[0] * t[0], -rotational_[1] * t[1], -rotational_[2] * t[2]);
-            b_.applyBodyTorque(s, m, bodyForces);
-            a_.applyBodyTorque(s, -m, bodyForces);
+            const SimTK::Vec3 t = tilt(p);
+            p.applyTorque(p.rotationA() * SimTK::Vec3(-rotational_[0] * t[0], -rotational_[1] * t[1], -rotational_[2] * t[2]),
+                          bodyForces);
         }
     }
 
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
-        SimTK::Vec3 d, rate;
-        kinematics(s, d, rate);
+        const detail::StationPair p = stations(s);
+        const SimTK::Vec3 d = p.deflection();
         SimTK::Real e = 0.0;
         if (rotates()) {
-            const SimTK::Vec3 t = tilt(s);
+            const SimTK::Vec3 t = tilt(p);
             for (int i = 0; i < 3; ++i) e += 0.5 * rotational_[i] * t[i] * t[i];
         }
         for (int i = 0; i < 3; ++i) {
@@ -87,11 +76,7 @@ public:
         return e;
     }
 
-    SimTK::Vec3 deflection(const SimTK::State& s) const {
-        SimTK::Vec3 d, rate;
-        kinematics(s, d, rate);
-        return d;
-    }
+    SimTK::Vec3 deflection(const SimTK::State& s) const { return stations(s).deflection(); }
 
 private:
     SimTK::MobilizedBody a_, b_;
