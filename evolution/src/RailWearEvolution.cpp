@@ -113,6 +113,34 @@ struct Evolution {
         return every > 0 && (it % every == 0 || it == project.wear.iterations);
     }
 
+    static WheelsetDimensions dimensions(const Experiment& x) {
+        return {x.vehicle.wheelset.backToBack, 0.070, x.vehicle.wheelset.radius};
+    }
+
+    // Per experiment, the contact (wheels and table on the current rails, mounted as the new
+    // ones) of the first experiment with the same wheelset: one table per distinct wheel profile
+    // and dimensions, built in parallel.
+    std::vector<std::shared_ptr<const WheelsetTrackContact>> contactTables() const {
+        const auto source = detail::firstAlike(experiments.size(), [&](std::size_t m, std::size_t n) {
+            const Profile &a = experiments[m].wheel, &b = experiments[n].wheel;
+            return a.points() == b.points() && a.flangeBack() == b.flangeBack() &&
+                   dimensions(experiments[m]) == dimensions(experiments[n]);
+        });
+        std::vector<std::size_t> own;
+        for (std::size_t n = 0; n < source.size(); ++n)
+            if (source[n] == n) own.push_back(n);
+        std::vector<std::shared_ptr<const WheelsetTrackContact>> tables(experiments.size());
+        tbb::parallel_for(std::size_t(0), own.size(), [&](std::size_t k) {
+            const Experiment& x = experiments[own[k]];
+            auto contact = std::make_shared<WheelsetTrackContact>(x.track, x.wheel, x.wheel, dimensions(x), project.contact);
+            if (current[0].points() != reference[0].points() || current[1].points() != reference[1].points())
+                contact->setRailProfiles(current[0], current[1]);
+            tables[own[k]] = std::move(contact);
+        });
+        for (std::size_t n = 0; n < source.size(); ++n) tables[n] = tables[source[n]];
+        return tables;
+    }
+
     // All experiments of iteration `it` on the current rails; returns the weighted, scaled rail
     // histograms. Each experiment writes its own RCF data sets and time histories.
     std::array<WearHistogram, 2> runIteration(int it) {
@@ -120,14 +148,12 @@ struct Evolution {
         WearTask::Records records;
         if (saves(it)) records.rails = o.rcfRails, records.railSections = o.rcfSections;
         if (savesVariables(it)) records.historyInterval = o.variablesInterval;
+        const auto tables = contactTables();
         std::vector<std::vector<WearHistogram>> booked(experiments.size());
         tbb::parallel_for(std::size_t(0), experiments.size(), [&](std::size_t n) {
             const Experiment& x = experiments[n];
-            const WheelsetDimensions dims{x.vehicle.wheelset.backToBack, 0.070, x.vehicle.wheelset.radius};
-            // One contact for the four wheelsets (same profiles), mounted on the new rails.
-            auto contact = std::make_shared<WheelsetTrackContact>(x.track, x.wheel, x.wheel, dims, project.contact);
-            if (current[0].points() != reference[0].points() || current[1].points() != reference[1].points())
-                contact->setRailProfiles(current[0], current[1]);
+            // One contact for the four wheelsets (same profiles), on the experiment's track.
+            auto contact = std::make_shared<WheelsetTrackContact>(x.track, *tables[n]);
             const double half = halfWheelsetSpread(x.vehicle);
             WearTask task(x.name, x.vehicle, x.track, project.contact, {contact, contact, contact, contact}, nullptr,
                           model.get(), x.speed, half + 5.0, kSampleInterval, project.wear.interval,

@@ -1,12 +1,13 @@
 #pragma once
-// What the wheel-wear and rail-wear runs share around their loops: the thread count and the
-// progress bar (internal header).
+// What the wheel-wear and rail-wear runs share around their loops: the thread count, the
+// progress bar and the grouping of alike items (internal header).
 
 #include <oneapi/tbb/info.h>
 
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "railwear/evolution/WheelWearEvolution.h"
 
@@ -26,6 +27,19 @@ inline std::string progressBar(int done, int total, std::chrono::steady_clock::t
     char b[32];
     std::snprintf(b, sizeof b, " ETA %d:%02d", eta / 60, eta % 60);
     return "[" + std::string(filled, '#') + std::string(width - filled, ' ') + "]" + b;
+}
+
+/// For every item n < count, the first m ≤ n that is `same` (m, n) among those that are their
+/// own: the item whose work (a contact table, a worn profile) item n takes over.
+template <class Same>
+std::vector<std::size_t> firstAlike(std::size_t count, Same&& same) {
+    std::vector<std::size_t> source(count);
+    for (std::size_t n = 0; n < count; ++n) {
+        source[n] = n;
+        for (std::size_t m = 0; m < n && source[n] == n; ++m)
+            if (source[m] == m && same(m, n)) source[n] = m;
+    }
+    return source;
 }
 
 }  // namespace railwear::detail

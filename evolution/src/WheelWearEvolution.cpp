@@ -35,6 +35,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using detail::depthFile;
+using detail::firstAlike;
 using detail::kParametersFile;
 using detail::kParametersHeader;
 using detail::profileFile;
@@ -123,19 +124,6 @@ struct Evolution {
         return out;
     }
 
-    // For every item n < count, the first m ≤ n that is `same` (m, n) among those that are their
-    // own: of tables (ownTables()), sections laying the same rails share one, and so do wheelsets
-    // whose profiles are the same; of wheels, those the symmetries made alike.
-    template <class Same>
-    static std::vector<std::size_t> firstAlike(std::size_t count, Same&& same) {
-        std::vector<std::size_t> source(count);
-        for (std::size_t n = 0; n < count; ++n) {
-            source[n] = n;
-            for (std::size_t m = 0; m < n && source[n] == n; ++m)
-                if (source[m] == m && same(m, n)) source[n] = m;
-        }
-        return source;
-    }
     static bool sameWheels(const std::vector<Profile>& profiles, int a, int b) {
         return profiles[2 * a].points() == profiles[2 * b].points() && profiles[2 * a + 1].points() == profiles[2 * b + 1].points();
     }
@@ -156,8 +144,7 @@ struct Evolution {
         contacts.assign(tracks.size(), std::vector<std::shared_ptr<WheelsetTrackContact>>(wheelsets));
         const auto jobs = ownTables();
         const auto source = firstAlike(jobs.size(), [&](std::size_t m, std::size_t n) {
-            const Rails &a = tracks[jobs[m].first]->rails, &b = tracks[jobs[n].first]->rails;
-            return a.left.points() == b.left.points() && a.right.points() == b.right.points() && a.gauge == b.gauge &&
+            return tracks[jobs[m].first]->rails.laysSameAs(tracks[jobs[n].first]->rails) &&
                    sameWheels(reference, jobs[m].second, jobs[n].second) && sameWheels(tabled, jobs[m].second, jobs[n].second);
         });
         buildTables(

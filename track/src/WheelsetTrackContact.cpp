@@ -73,16 +73,10 @@ WheelsetTrackContact::WheelsetTrackContact(std::shared_ptr<const Track> track,
 WheelsetTrackContact::WheelsetTrackContact(std::shared_ptr<const Track> track,
                                            const WheelsetTrackContact& like)
     : track_(std::move(track)), geometry_(like.geometry_), table_(like.table_), contact_(like.contact_) {
-    if (!(geometry_.gauge() == track_->rails.gauge))
-        throw Error("a contact table is shared only by sections with the same gauge and rail inclination");
-    for (Side s : {Side::Left, Side::Right}) {
-        const Profile& rail = track_->rails.profile(s);
-        // The mounting too: worn rails put in with setRailProfiles keep the new rails' mounting.
-        if (geometry_.rail(s).profile().points() != rail.points() ||
-            !(geometry_.rail(s).mounting() == mountRail(rail, track_->rails.gauge)))
-            throw Error(std::string("a contact table is shared only by sections with the same rails: the ") +
-                        toString(s) + " rail differs");
-    }
+    // Like's rails may have worn since its section was laid (setRailProfiles, which keeps the
+    // new rails' mounting): this section takes them as they are.
+    if (!like.track_->rails.laysSameAs(track_->rails))
+        throw Error("a contact table is shared only by sections that lay the same rails at the same gauge and inclination");
 }
 
 bool WheelsetTrackContact::sharesRailsWith(const WheelsetTrackContact& other) const {

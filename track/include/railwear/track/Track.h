@@ -23,6 +23,11 @@ struct Rails {
 
     const Profile& profile(Side side) const { return side == Side::Left ? left : right; }
     const RailFriction& frictionOf(Side side) const { return friction[static_cast<int>(side)]; }
+    /// Whether `other` lays the same rail profiles at the same gauge and inclination: what a
+    /// contact table depends on (friction does not enter it).
+    bool laysSameAs(const Rails& other) const {
+        return left.points() == other.left.points() && right.points() == other.right.points() && gauge == other.gauge;
+    }
 };
 
 /// The reference manual's "Inertial rail": under each wheelset, each rail is a body that moves

@@ -100,9 +100,10 @@ public:
                          const ContactModel& model,
                          const ContactTable::Options& table = defaultTableOptions());
 
-    /// The wheels, table (a copy) and contact model of `like` on another section that lays the
-    /// same rails (profiles, gauge, inclination): one table serves sections that differ only in
-    /// layout, irregularities or friction. @throws Error if the rails differ.
+    /// The wheels, table (a copy) and contact model of `like` on another section whose track
+    /// lays the same rails (profiles, gauge, inclination): one table serves sections that differ
+    /// only in layout, irregularities or friction. Rails that like has in use since
+    /// setRailProfiles (worn) come along as they are. @throws Error if the rails differ.
     WheelsetTrackContact(std::shared_ptr<const Track> track, const WheelsetTrackContact& like);
 
     /// Whether `other` has the same table for the same wheels: the same rails (as in use, after
