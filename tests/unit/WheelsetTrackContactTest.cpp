@@ -226,7 +226,7 @@ TEST(WheelsetTrackContact, AWheelAtTheEndOfTheTableIsClimbing) {
 TEST(WheelsetTrackContact, SectionsLayingTheSameRailsShareOneTable) {
     // A tangent and a canted, widened curve on the same rails: a contact on the curve made from
     // the tangent's, and worn wheels taken over with their table, give the very look-ups of a
-    // contact that built its own. Other rails are refused.
+    // contact that built its own; worn rails come along with a table. Other rails are refused.
     ContactTable::Options o;
     o.lateralRange = 10e-3;
     o.lateralNodes = 101;
@@ -276,6 +276,19 @@ TEST(WheelsetTrackContact, SectionsLayingTheSameRailsShareOneTable) {
     ASSERT_TRUE(WheelsetTrackContact(curved, wheel, wheel, dims, ContactModel{}, o).table().lookup(0.0, 0.0, n));
     ASSERT_TRUE(onCurve.table().lookup(0.0, 0.0, w));
     EXPECT_LT(w.side(Side::Left).points[0].geometry.rollingRadius, n.side(Side::Left).points[0].geometry.rollingRadius - 0.2e-3);
+
+    // Worn rails come along: a contact made from one whose rails wore (setRailProfiles) looks up
+    // as that one does, not as one on the track's new rails.
+    std::vector<Eigen::Vector2d> head = rail.points();
+    for (auto& p : head) p.y() -= 0.2e-3 * std::exp(-std::pow(p.x() / 0.015, 2));  // the crown 0.2 mm down
+    const Profile wornRail(ProfileKind::Rail, head, "worn rail");
+    own.setRailProfiles(wornRail, wornRail);
+    WheelsetTrackContact fromWorn(tangent, own);
+    sameLookups(fromWorn, own);
+    WheelsetContact onNew, onWorn;  // the same worn wheels on the new rails, and on the worn ones
+    ASSERT_TRUE(onCurve.table().lookup(0.0, 0.0, onNew));
+    ASSERT_TRUE(fromWorn.table().lookup(0.0, 0.0, onWorn));
+    EXPECT_GT(onNew.pose.z - onWorn.pose.z, 0.1e-3);  // 0.12 mm: the contact lies off the crown
 
     const auto otherRails = std::make_shared<Track>(Track{TrackLayout::tangent(250.0),
                                                           Rails{makeR65(), rail, curved->rails.gauge, {}},
