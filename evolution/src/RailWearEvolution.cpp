@@ -113,10 +113,6 @@ struct Evolution {
         return every > 0 && (it % every == 0 || it == project.wear.iterations);
     }
 
-    static WheelsetDimensions dimensions(const Experiment& x) {
-        return {x.vehicle.wheelset.backToBack, 0.070, x.vehicle.wheelset.radius};
-    }
-
     // Per experiment, the contact (wheels and table on the current rails, mounted as the new
     // ones) of the first experiment with the same wheelset: one table per distinct wheel profile
     // and dimensions, built in parallel.
@@ -124,7 +120,7 @@ struct Evolution {
         const auto source = detail::firstAlike(experiments.size(), [&](std::size_t m, std::size_t n) {
             const Profile &a = experiments[m].wheel, &b = experiments[n].wheel;
             return a.points() == b.points() && a.flangeBack() == b.flangeBack() &&
-                   dimensions(experiments[m]) == dimensions(experiments[n]);
+                   experiments[m].vehicle.wheelset.dimensions() == experiments[n].vehicle.wheelset.dimensions();
         });
         std::vector<std::size_t> own;
         for (std::size_t n = 0; n < source.size(); ++n)
@@ -132,7 +128,7 @@ struct Evolution {
         std::vector<std::shared_ptr<const WheelsetTrackContact>> tables(experiments.size());
         tbb::parallel_for(std::size_t(0), own.size(), [&](std::size_t k) {
             const Experiment& x = experiments[own[k]];
-            auto contact = std::make_shared<WheelsetTrackContact>(x.track, x.wheel, x.wheel, dimensions(x), project.contact);
+            auto contact = std::make_shared<WheelsetTrackContact>(x.track, x.wheel, x.wheel, x.vehicle.wheelset.dimensions(), project.contact);
             if (current[0].points() != reference[0].points() || current[1].points() != reference[1].points())
                 contact->setRailProfiles(current[0], current[1]);
             tables[own[k]] = std::move(contact);

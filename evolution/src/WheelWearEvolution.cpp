@@ -81,7 +81,7 @@ struct Evolution {
         const WheelsetData& w = vehicle.wheelset;
         const Profile left = loadProfileNamedIn(vehicle.file, w.profile, ProfileKind::Wheel);
         const Profile right = loadProfileNamedIn(vehicle.file, w.profileRight.value_or(w.profile), ProfileKind::Wheel);
-        const WheelsetDimensions dims{w.backToBack, 0.070, w.radius};
+        const WheelsetDimensions dims = w.dimensions();
         for (int k = 0; k < wheelsets; ++k)
             for (const Profile* pr : {&left, &right}) {
                 reference.push_back(*pr);
@@ -140,7 +140,7 @@ struct Evolution {
 
     void buildContacts() {
         const WheelsetData& w = vehicle.wheelset;
-        const WheelsetDimensions dims{w.backToBack, 0.070, w.radius};
+        const WheelsetDimensions dims = w.dimensions();
         contacts.assign(tracks.size(), std::vector<std::shared_ptr<WheelsetTrackContact>>(wheelsets));
         const auto jobs = ownTables();
         const auto source = firstAlike(jobs.size(), [&](std::size_t m, std::size_t n) {

@@ -132,7 +132,7 @@ std::shared_ptr<WheelsetTrackContact> Vehicle::ownContact() const {
     return std::make_shared<WheelsetTrackContact>(
         track_, loadProfileNamedIn(file, w.profile, ProfileKind::Wheel),
         loadProfileNamedIn(file, w.profileRight.value_or(w.profile), ProfileKind::Wheel),
-        WheelsetDimensions{w.backToBack, 0.070, w.radius}, contact_);
+        w.dimensions(), contact_);
 }
 
 void Vehicle::buildTwoAxleBogie(int index, double x, const TwoAxleBogieData& b) {

@@ -13,6 +13,8 @@
 #include <string>
 #include <variant>
 
+#include "railwear/contact/WheelsetGeometry.h"
+
 namespace railwear {
 
 struct RigidBodyData {
@@ -45,6 +47,14 @@ struct WheelsetData {
     std::optional<std::string> profileRight;
     /// k ≥ 1: the spin answers torques with k·I_y (SpinInertiaScaling.h); 1 is the true wheelset.
     double spinInertiaFactor = 1.0;
+
+    /// The dimensions the contact geometry takes (its default tread datum from the flange back).
+    WheelsetDimensions dimensions() const {
+        WheelsetDimensions d;
+        d.backToBack = backToBack;
+        d.nominalRadius = radius;
+        return d;
+    }
 };
 
 struct TwoAxleBogieData {
