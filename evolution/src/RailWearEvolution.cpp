@@ -122,18 +122,18 @@ struct Evolution {
             return a.points() == b.points() && a.flangeBack() == b.flangeBack() &&
                    experiments[m].vehicle.wheelset.dimensions() == experiments[n].vehicle.wheelset.dimensions();
         });
-        std::vector<std::size_t> own;
-        for (std::size_t n = 0; n < source.size(); ++n)
-            if (source[n] == n) own.push_back(n);
         std::vector<std::shared_ptr<const WheelsetTrackContact>> tables(experiments.size());
-        tbb::parallel_for(std::size_t(0), own.size(), [&](std::size_t k) {
-            const Experiment& x = experiments[own[k]];
-            auto contact = std::make_shared<WheelsetTrackContact>(x.track, x.wheel, x.wheel, x.vehicle.wheelset.dimensions(), project.contact);
-            if (current[0].points() != reference[0].points() || current[1].points() != reference[1].points())
-                contact->setRailProfiles(current[0], current[1]);
-            tables[own[k]] = std::move(contact);
-        });
-        for (std::size_t n = 0; n < source.size(); ++n) tables[n] = tables[source[n]];
+        detail::buildTables(
+            source,
+            [&](std::size_t n) {
+                const Experiment& x = experiments[n];
+                auto contact = std::make_shared<WheelsetTrackContact>(x.track, x.wheel, x.wheel, x.vehicle.wheelset.dimensions(),
+                                                                      project.contact);
+                if (current[0].points() != reference[0].points() || current[1].points() != reference[1].points())
+                    contact->setRailProfiles(current[0], current[1]);
+                tables[n] = std::move(contact);
+            },
+            [&](std::size_t n, std::size_t from) { tables[n] = tables[from]; });
         return tables;
     }
 

@@ -3,6 +3,7 @@
 // progress bar and the grouping of alike items (internal header).
 
 #include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for.h>
 
 #include <chrono>
 #include <cstdio>
@@ -40,6 +41,17 @@ std::vector<std::size_t> firstAlike(std::size_t count, Same&& same) {
             if (source[m] == m && same(m, n)) source[n] = m;
     }
     return source;
+}
+
+/// With `build` (n), the items that are their own source (firstAlike), in parallel; then with
+/// `share` (n, source[n]) every other one, also in parallel (each share writes only its own item
+/// and reads a built one).
+template <class Build, class Share>
+void buildTables(const std::vector<std::size_t>& source, Build&& build, Share&& share) {
+    std::vector<std::size_t> own, shared;
+    for (std::size_t n = 0; n < source.size(); ++n) (source[n] == n ? own : shared).push_back(n);
+    tbb::parallel_for(std::size_t(0), own.size(), [&](std::size_t m) { build(own[m]); });
+    tbb::parallel_for(std::size_t(0), shared.size(), [&](std::size_t m) { share(shared[m], source[shared[m]]); });
 }
 
 }  // namespace railwear::detail

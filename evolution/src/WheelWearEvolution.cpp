@@ -34,6 +34,7 @@ namespace railwear {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::buildTables;
 using detail::depthFile;
 using detail::firstAlike;
 using detail::kParametersFile;
@@ -126,16 +127,6 @@ struct Evolution {
 
     static bool sameWheels(const std::vector<Profile>& profiles, int a, int b) {
         return profiles[2 * a].points() == profiles[2 * b].points() && profiles[2 * a + 1].points() == profiles[2 * b + 1].points();
-    }
-    // Builds (or rebuilds) with `build` the tables that are their own source, in parallel, then
-    // gives every other one its source's with `share`, also in parallel (each copy writes only
-    // its own table and reads a built one).
-    template <class Build, class Share>
-    static void buildTables(const std::vector<std::size_t>& source, Build&& build, Share&& share) {
-        std::vector<std::size_t> own, shared;
-        for (std::size_t n = 0; n < source.size(); ++n) (source[n] == n ? own : shared).push_back(n);
-        tbb::parallel_for(std::size_t(0), own.size(), [&](std::size_t m) { build(own[m]); });
-        tbb::parallel_for(std::size_t(0), shared.size(), [&](std::size_t m) { share(shared[m], source[shared[m]]); });
     }
 
     void buildContacts() {
