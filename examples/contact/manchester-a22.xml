@@ -15,10 +15,12 @@
   <wheelset back-to-back-mm="1360" nominal-radius-mm="460" datum-mm="70"/>
   <material shear-modulus-GPa="82" poisson-ratio="0.28"/>
   <friction head="0.3" gauge-side="0.3"/>
-  <!-- Kik-Piotrowski with Hertz-calibrated interpenetration and CONTACT's blended FASTSIM
-       flexibilities compare with CONTACT's KPEC + FASTSIM rows; interpenetration="constant"
-       (the reference manual's model, epsilon = 0.55) widens the slender flange patches. -->
+  <!-- Kik-Piotrowski with Hertz-calibrated interpenetration, CONTACT's blended FASTSIM
+       flexibilities and its march start compare with CONTACT's KPEC + FASTSIM rows;
+       interpenetration="constant" (the reference manual's model, epsilon = 0.55) widens the
+       slender flange patches. -->
   <model normal="kik-piotrowski" interpenetration="hertz-calibrated" flexibility="contact-blend"
+         march-start="whole-first-element"
          strip-width-mm="5" min-strips="20" elements="20" interpenetration-factor="0.55"/>
   <case id="1" side="both" y-mm="0.0" yaw-rad="0.0" roll-rad="0.0" fz-N="10000" vx-mm-s="2000.0" pitch-rate-rad-s="-4.3481181"/>
   <case id="2" side="both" y-mm="0.5" yaw-rad="0.0012" roll-rad="-2.304e-05" fz-N="10000" vx-mm-s="2000.0" pitch-rate-rad-s="-4.3474134"/>

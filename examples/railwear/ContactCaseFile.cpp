@@ -33,6 +33,13 @@ FlexibilityModel flexibilityFrom(const XmlElement& e) {
     e.fail("expected kalker, single or contact-blend, found '" + v + "'", "flexibility");
 }
 
+MarchStart marchStartFrom(const XmlElement& e) {
+    const std::string v = e.text("march-start", "leading-edge");
+    if (v == "leading-edge") return MarchStart::LeadingEdge;
+    if (v == "whole-first-element") return MarchStart::WholeFirstElement;
+    e.fail("expected leading-edge or whole-first-element, found '" + v + "'", "march-start");
+}
+
 NormalContactModel normalFrom(const XmlElement& e) {
     const std::string v = e.text("normal", "kik-piotrowski");
     if (v == "kik-piotrowski") return NormalContactModel::KikPiotrowski;
@@ -137,10 +144,11 @@ ContactStudy readContactStudy(const std::string& path, const std::optional<std::
         s.friction.gaugeSideAngle = f->number("gauge-side-angle-rad", 0.35, 0.0, 1.6);
     }
     if (const auto m = root.child("model")) {
-        m->allowAttributes({"normal", "flexibility", "strip-width-mm", "min-strips", "elements",
-                            "interpenetration-factor", "interpenetration"});
+        m->allowAttributes({"normal", "flexibility", "march-start", "strip-width-mm", "min-strips",
+                            "elements", "interpenetration-factor", "interpenetration"});
         s.model.normal = normalFrom(*m);
         s.model.flexibility = flexibilityFrom(*m);
+        s.model.marchStart = marchStartFrom(*m);
         auto& kp = s.model.kikPiotrowski;
         kp.stripWidth = m->number("strip-width-mm", 5.0, 0.01, 100.0) * 1e-3;
         kp.minStrips = static_cast<int>(m->number("min-strips", 20, 1, kMaxStrips));

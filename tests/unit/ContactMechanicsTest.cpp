@@ -114,6 +114,21 @@ TEST(Hertz, EllipticPressureGivesTheRightSurfaceDisplacement) {
     EXPECT_NEAR(displacement(x, y), s.approach - A * x * x - B * y * y, 2e-3 * s.approach);
 }
 
+TEST(FastSim, CONTACTsMarchStartAddsOneElementOfDisplacementPerStrip) {
+    // In full adhesion a strip's traction grows linearly from where the march starts,
+    // τ = (ξ/L1)(x0 − x): from the leading edge x0 = a the strip carries ∫(a − x) dx = 2a²; from
+    // half an element ahead (CONTACT's grid) 2a² + a·Δx = 2a²(1 + 1/n). The element quadrature is
+    // exact for a linear traction, so the forces differ by exactly 1 + 1/n.
+    const FastSim fromEdge(steel()), contactsStart(steel(), FlexibilityModel::Kalker,
+                                                   MarchStart::WholeFirstElement);
+    ContactPatch p = hertzPatch(5e-3, 3e-3);
+    fromEdge.solve(p, {1e-7, 0.0, 0.0}, 0.3, 10.0);
+    const double edge = p.forceX;
+    contactsStart.solve(p, {1e-7, 0.0, 0.0}, 0.3, 10.0);
+    EXPECT_EQ(p.slipElements, 0);
+    EXPECT_NEAR(p.forceX / edge, 1.0 + 1.0 / p.elementsPerStrip, 1e-9);
+}
+
 TEST(FastSim, KalkerLinearTheoryAtSmallCreepage) {
     const ElasticMaterial m = steel();
     const FastSim fastsim(m);

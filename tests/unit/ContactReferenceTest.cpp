@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -77,6 +78,7 @@ void compareWithContact(KikPiotrowskiParameters::Scaling scaling) {
     ContactModel model;
     model.material = benchmarkSteel();
     model.flexibility = FlexibilityModel::ContactBlend;  // as CONTACT's FASTSIM
+    model.marchStart = MarchStart::WholeFirstElement;
     model.kikPiotrowski.scaling = scaling;
     const bool calibrated = scaling == KikPiotrowskiParameters::Scaling::HertzCalibrated;
     const WheelRailContact contact(model);
@@ -146,29 +148,41 @@ TEST(ContactReference, ManchesterBenchmarkA22HertzCalibratedInterpenetration) {
 TEST(ContactReference, HertzianCreepCurvesOfContactsFastsim) {
     RAILWEAR_REQUIRE_SHARED(curves, "contact-reference/creep_curves_hertz_a4b4.csv");
     // CONTACT's FASTSIM (elliptic traction bound, blended flexibilities) on a = b = 4 mm,
-    // FN = 10 kN, μ = 0.3, compared at CONTACT's resolution (0.18 mm elements). CONTACT's
-    // curves run up to 2.2 % of μN above ours in partial slip: at ξ = 1e-4 they exceed Kalker's
-    // linear theory (0.1886 against 0.1848 μN), which ours meets within 0.1 % (ContactMechanics
-    // tests) and stays below with the onset of slip (0.1826). The excess is CONTACT's grid:
-    // its implicit-Euler march gives the first element of a row a whole 0.2 mm of displacement
-    // (m_solvpt.f90, modif_fastsim), as if each row's leading edge lay half an element ahead;
-    // summed over its 44 × 44 grid that is 3.9 % more force than the continuum in full
-    // adhesion. Tolerance 2.5 % of μN.
-    const FastSim fastsim(benchmarkSteel(), FlexibilityModel::ContactBlend);
+    // FN = 10 kN, μ = 0.3, compared at CONTACT's resolution (44 × 44 elements of 0.18 mm).
+    // CONTACT's implicit-Euler march gives the first element of a row a whole element of
+    // displacement (m_solvpt.f90, modif_fastsim), as if each row's leading edge lay half an
+    // element ahead: at ξ = 1e-4 its curve exceeds Kalker's linear theory (0.1886 against
+    // 0.1848 μN), which RailWear's default march, from the leading edge, meets within 0.1 %
+    // (ContactMechanics tests). With CONTACT's march start the curves agree within the issue's
+    // 2 % of μN; from the leading edge within 2.5 %, the difference being that half element.
+    struct Variant {
+        FastSim fastsim;
+        double worst = 0.0;
+    };
+    std::array<Variant, 2> variants{
+        Variant{FastSim(benchmarkSteel(), FlexibilityModel::ContactBlend, MarchStart::WholeFirstElement)},
+        Variant{FastSim(benchmarkSteel(), FlexibilityModel::ContactBlend, MarchStart::LeadingEdge)}};
     ContactPatch p;
     const double n = 1e4;
     makeHertzPatch(4e-3, 4e-3, n, 3.0 * n / (2.0 * std::numbers::pi * 16e-6), 44, 44, p);
-    double worst = 0.0;
+    std::printf("sweep point: F/muN with CONTACT's march start, from the leading edge (CONTACT)\n");
     for (const Row& row : readCsv(curves)) {
         if (row.at("method") != "fs_ellip") continue;
         // CONTACT's creepages are of the rail relative to the wheel, spin in 1/mm.
         const Creepages c{-num(row, "CKSI"), num(row, "CETA"), num(row, "CPHI") * 1e3};
-        fastsim.solve(p, c, 0.3, num(row, "VELOC") * 1e-3);
-        const double fx = -p.forceX / (0.3 * n), fy = p.forceEta / (0.3 * n);
-        const double dx = fx - num(row, "FX_over_muFN"), dy = fy - num(row, "FY_over_muFN");
-        worst = std::max({worst, std::abs(dx), std::abs(dy)});
-        EXPECT_NEAR(fx, num(row, "FX_over_muFN"), 0.025) << row.at("sweep") << " point " << row.at("point");
-        EXPECT_NEAR(fy, num(row, "FY_over_muFN"), 0.025) << row.at("sweep") << " point " << row.at("point");
+        const double theirX = num(row, "FX_over_muFN"), theirY = num(row, "FY_over_muFN");
+        std::printf("%-11s %2s:", row.at("sweep").c_str(), row.at("point").c_str());
+        for (Variant& v : variants) {
+            v.fastsim.solve(p, c, 0.3, num(row, "VELOC") * 1e-3);
+            const double fx = -p.forceX / (0.3 * n), fy = p.forceEta / (0.3 * n);
+            v.worst = std::max({v.worst, std::abs(fx - theirX), std::abs(fy - theirY)});
+            std::printf("  Fx %7.4f Fy %7.4f", fx, fy);
+        }
+        std::printf("  (Fx %7.4f Fy %7.4f)\n", theirX, theirY);
     }
-    std::printf("largest difference to CONTACT's FASTSIM: %.4f of muFN\n", worst);
+    std::printf("largest difference to CONTACT's FASTSIM: %.4f of muFN with its march start, "
+                "%.4f from the leading edge\n", variants[0].worst, variants[1].worst);
+    EXPECT_LT(variants[0].worst, 0.02);
+    EXPECT_LT(variants[1].worst, 0.025);
+    EXPECT_GT(variants[1].worst, variants[0].worst);
 }

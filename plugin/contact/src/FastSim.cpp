@@ -45,8 +45,8 @@ struct MarchConstants {
 // vectorises (sqrt included, with -fno-math-errno); cloned for AVX-512 (x86-64-v4) and AVX2
 // with run-time dispatch, where the machine has them (AVX-512 takes FASTSIM from 2.2 to 1.5 µs
 // per 20 × 20 patch here). Traction lives at element centres (x/a = xf); the step into the
-// first element is half an element long, the others a whole one, and the traction rate is
-// taken at the middle of the step (x/a = xfStep).
+// first element is half an element long (or a whole one, MarchStart), the others a whole one,
+// and the traction rate is taken at the middle of the step (x/a = xfStep).
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void marchElement(int strips, double xf, double xfStep, double root, double stepFraction,
                   const MarchConstants& m, Strips& __restrict s, ElementOutputs o, int row) {
     const double inverseStepFraction = 1.0 / stepFraction;
@@ -98,8 +98,8 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void marchEl
 
 }  // namespace
 
-FastSim::FastSim(const ElasticMaterial& material, FlexibilityModel model)
-    : material_(material), model_(model) {}
+FastSim::FastSim(const ElasticMaterial& material, FlexibilityModel model, MarchStart start)
+    : material_(material), model_(model), start_(start) {}
 
 FastSim::Flexibilities FastSim::flexibilities(const ContactPatch& p, const Creepages& c,
                                               double mu) const {
@@ -169,10 +169,12 @@ void FastSim::solve(ContactPatch& p, const Creepages& c, double mu, double speed
     ElementOutputs out{p.pressure.data(), p.tractionX.data(), p.tractionEta.data(),
                        p.slipX.data(), p.slipEta.data(), p.powerDensity.data()};
     const MarchConstants mc{p.pressureScale, mu, 1.0 / f.l1, ky, ks, c.eta, c.phi, speed};
-    for (int k = 0; k < nx; ++k) {
-        const double xfStep = k == 0 ? 1.0 - 0.5 / nx : 1.0 - 2.0 * k / nx;
-        marchElement(ns, xf[k], xfStep, root[k], k == 0 ? 0.5 : 1.0, mc, st, out, k * ns);
-    }
+    // The step into the first element starts at the leading edge, or one whole element
+    // before its centre (MarchStart); either way the traction rate is taken at its middle.
+    const double firstStep = start_ == MarchStart::LeadingEdge ? 0.5 : 1.0;
+    marchElement(ns, xf[0], 1.0 - (1.0 - firstStep) / nx, root[0], firstStep, mc, st, out, 0);
+    for (int k = 1; k < nx; ++k)
+        marchElement(ns, xf[k], 1.0 - 2.0 * k / nx, root[k], 1.0, mc, st, out, k * ns);
 
     // The last half element, to the trailing edge where the pressure vanishes: the traction
     // runs on (cut to the bound at the half element's middle) and is then released at the

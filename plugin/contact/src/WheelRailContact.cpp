@@ -81,7 +81,7 @@ PatchLoad patchLoad(const ContactPatch& p, const WheelsetPose& pose) {
 WheelRailContact::WheelRailContact(const ContactModel& model)
     : model_(model),
       kikPiotrowski_(model.material, model.kikPiotrowski),
-      fastSim_(model.material, model.flexibility) {}
+      fastSim_(model.material, model.flexibility, model.marchStart) {}
 
 bool WheelRailContact::solveNormal(const ContactPoint& point, const Interpenetration& overlap,
                                    double rate, ContactPatch& patch) const {

@@ -43,4 +43,16 @@ enum class FlexibilityModel {
     ContactBlend,  ///< CONTACT's variant: blended towards one combined flexibility as creepage grows
 };
 
+/// Where FASTSIM's march along a strip starts.
+enum class MarchStart {
+    /// At the strip's leading edge x = +a: the first element, centred half an element inside,
+    /// takes half an element of displacement. Consistent with the continuum: FASTSIM then meets
+    /// Kalker's linear theory.
+    LeadingEdge,
+    /// As CONTACT's grid (m_solvpt.f90, modif_fastsim): the first element of a row takes a whole
+    /// element of displacement, as if the leading edge lay half an element ahead. Adds about
+    /// 1/n of the force in adhesion (n elements per strip); for comparing with CONTACT's FASTSIM.
+    WholeFirstElement,
+};
+
 }  // namespace railwear

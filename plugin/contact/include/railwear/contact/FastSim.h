@@ -36,7 +36,8 @@ struct Creepages {
 class FastSim {
 public:
     explicit FastSim(const ElasticMaterial& material,
-                     FlexibilityModel model = FlexibilityModel::Kalker);
+                     FlexibilityModel model = FlexibilityModel::Kalker,
+                     MarchStart start = MarchStart::LeadingEdge);
 
     /// Tangential solution on a patch whose normal part is filled (strips, pressure). Writes
     /// creepages, forces, moment, frictional power and every element's traction, slip and
@@ -56,6 +57,7 @@ private:
 
     ElasticMaterial material_;
     FlexibilityModel model_;
+    MarchStart start_;
 };
 
 }  // namespace railwear

@@ -23,6 +23,7 @@ struct ContactModel {
     ElasticMaterial material;
     KikPiotrowskiParameters kikPiotrowski;
     FlexibilityModel flexibility = FlexibilityModel::Kalker;
+    MarchStart marchStart = MarchStart::LeadingEdge;
     NormalContactModel normal = NormalContactModel::KikPiotrowski;
 };
 
