@@ -38,7 +38,8 @@ BENCHMARK(TableLookup)->Arg(0)->Arg(1)->ArgName("yawed");
 void TableRebuild(benchmark::State& state) {
     ContactTable table(geometry(), tableOptions(state.range(0) != 0));
     for (auto _ : state) {
-        table.prepare(geometry(), 0.015);  // every row needed
+        for (double y : {-15e-3, 15e-3})  // every row needed whole
+            table.prepare(geometry(), {y, 0.0, 0.0, 0.015}, 0.46);
         table.rebuild(geometry());
     }
     state.counters["nodes"] = static_cast<double>(table.options().lateralNodes * table.options().yawNodes.size());

@@ -44,16 +44,19 @@ void SmoothAndMoveWheelProfile(benchmark::State& state) {
     }
 }
 
-// A rebuild after the runs needed the first two yaw rows (a wheelset on tangent track), or all.
+// A rebuild after the runs needed the first two yaw rows within ±8 mm (a wheelset on tangent
+// track), or every row whole.
 void RebuildContactTable(benchmark::State& state) {
     const Profile wheel = makeS1002(), rail = make60E1();
     WheelsetContactGeometry g(wheel, wheel, rail, rail, {1.360, 0.070, 0.46}, {1.435, 0.014, 1.0 / 40});
     ContactTable table(g, {15e-3, 301, {0.0, 0.005, 0.010, 0.020, 0.040}, 3e-3});
     const Profile worn = wearWheelProfile(wheel, WearDistribution(treadAndFlange(wheel)), 0.46).profile;
-    const std::vector<double> needed = state.range(0) != 0 ? std::vector<double>{0.003, 0.015, 0.030}
-                                                           : std::vector<double>{0.003};
+    const bool all = state.range(0) != 0;
+    const std::vector<double> yaws = all ? std::vector<double>{0.003, 0.015, 0.030} : std::vector<double>{0.003};
+    const double reach = all ? 15e-3 : 8e-3;
     for (auto _ : state) {
-        for (double yaw : needed) table.prepare(g, yaw);
+        for (double yaw : yaws)
+            for (double y : {-reach, reach}) table.prepare(g, {y, 0.0, 0.0, yaw}, 0.46);
         g.setWheelProfile(Side::Left, worn);
         g.setWheelProfile(Side::Right, worn);
         table.rebuild(g);

@@ -291,7 +291,7 @@ TEST(ContactTable, ARebuildLeavesTheRowsNoLookUpNeededForLater) {
     const ContactTable::Options o{15e-3, 151, {0.0, 0.005, 0.010, 0.020}, 3e-3};
     const ContactTable fresh(g, o);
     ContactTable t(f.geometry, o);
-    t.prepare(f.geometry, 0.007);  // needs the 5 and 10 mrad rows
+    t.prepare(f.geometry, {2e-3, 0.0, 0.0, 0.007}, 0.46);  // needs the 5 and 10 mrad rows
     t.rebuild(g);
     WheelsetContact a, b;
     auto same = [&](double y, double yaw) {
@@ -305,7 +305,7 @@ TEST(ContactTable, ARebuildLeavesTheRowsNoLookUpNeededForLater) {
     EXPECT_THROW(t.lookup(2e-3, 0.015, a), Error);  // the 20 mrad row waits
     std::vector<double> rolls(8);
     tbb::parallel_for(0, 8, [&](int k) {
-        t.prepare(g, 0.015);
+        t.prepare(g, {-4e-3 + k * 1e-3, 0.0, 0.0, 0.015}, 0.46);
         WheelsetContact c;
         if (t.lookup(-4e-3 + k * 1e-3, 0.015, c)) rolls[k] = c.pose.roll;
     });
@@ -317,6 +317,44 @@ TEST(ContactTable, ARebuildLeavesTheRowsNoLookUpNeededForLater) {
     // Needed since the last rebuild: the next one recomputes them at once.
     t.rebuild(g);
     same(-3e-3, 0.015);
+}
+
+TEST(ContactTable, RowsAreBuiltOutwardsAsFarAsLookUpsRead) {
+    // A rebuild builds a row only as far out as look-ups read since the previous one (with
+    // kReadMargin to spare); prepare() builds the rest segment by segment when a look-up needs
+    // it, from several threads at once, bit-equal to a table built whole. A look-up beyond what
+    // is built throws (the table's ends: WheelsetTrackContact.AWheelAtTheEndOfTheTableIsClimbing).
+    Fixture& f = fixture();
+    std::vector<Eigen::Vector2d> pts = f.wheel.points();
+    for (auto& p : pts)  // a worn tread, 0.2 mm deep
+        if (p.x() > -0.030) p.y() += 0.2e-3 * std::min(1.0, (p.x() + 0.030) / 0.01);
+    Profile worn(ProfileKind::Wheel, pts, "worn");
+    worn.setFlangeBack(-0.070);
+    WheelsetContactGeometry g = f.geometry;
+    g.setWheelProfile(Side::Left, worn);
+    const ContactTable::Options o{30e-3, 601, {0.0, 0.005, 0.010}, 3e-3};  // 0.1 mm, segments of 2 mm
+    const ContactTable whole(g, o);
+    ContactTable t(f.geometry, o);
+    t.prepare(f.geometry, {5e-3, 0.0, 0.0, 0.0}, 0.46);
+    t.rebuild(g);
+    WheelsetContact a, b;
+    auto same = [&](const WheelsetPose& pose) {
+        ASSERT_TRUE(t.lookupAligned(pose, 0.46, a));
+        ASSERT_TRUE(whole.lookupAligned(pose, 0.46, b));
+        EXPECT_EQ(a.pose.y, b.pose.y) << "y " << pose.y << " roll " << pose.roll;
+        EXPECT_EQ(a.pose.roll, b.pose.roll);
+        EXPECT_EQ(closest(a, Side::Left).geometry.rollingRadius, closest(b, Side::Left).geometry.rollingRadius);
+        EXPECT_EQ(closest(a, Side::Left).separation.separation(1e-3), closest(b, Side::Left).separation.separation(1e-3));
+    };
+    same({5.5e-3, 0.0, 0.0, 0.0});                        // within what the rebuild built
+    EXPECT_THROW(t.lookup(-5e-3, 0.0, a), Error);         // the other side waits
+    EXPECT_TRUE(t.lookup(-1.5e-3, 0.0, a));                // the centre segment is built ...
+    EXPECT_THROW(t.lookupAligned({-1.5e-3, 0.0, -20e-3, 0.0}, 0.46, a), Error);  // ... but rolled, y' lies beyond
+    EXPECT_FALSE(t.lookup(31e-3, 0.0, a));                // beyond the table, built or not
+    std::vector<WheelsetPose> poses;
+    for (int k = 0; k < 16; ++k) poses.push_back({-20e-3 + k * 2.7e-3, 0.0, 1e-3 * (k % 5 - 2), 0.003 * (k % 3)});
+    tbb::parallel_for(0, 16, [&](int k) { t.prepare(g, poses[k], 0.46); });
+    for (const WheelsetPose& pose : poses) same(pose);
 }
 
 // A table of two wheels worn as `file` (tests/data) against the synthetic worn R65 and an R65

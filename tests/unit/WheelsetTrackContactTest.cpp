@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <utility>
 
 #include "TestData.h"
 #include "railwear/contact/Error.h"
@@ -205,22 +206,30 @@ TEST(WheelsetTrackContact, AWheelAtTheEndOfTheTableIsClimbing) {
     const auto track = cantedCurve();
     const Profile wheel = makeS1002();
     const WheelsetTrackContact contact(track, wheel, wheel, {1.360, 0.070, 0.46}, ContactModel{});
-    WheelsetTrackGeometry g;
-    auto at = [&](double y) {
-        // At its rigid roll: where the wheel lies across its rail depends on the roll.
-        WheelsetContact rigid;
-        EXPECT_TRUE(contact.table().lookup(y, 0.0, rigid));
-        const auto [R, p] = inGround(*track, 5.0, rigid.pose);  // on the tangent: no widening
-        contact.locate(R, p, 5.0, g);
-        return contact.climbing(g);
-    };
-    EXPECT_FALSE(at(0.0).has_value());
-    const auto right = at(contact.table().lateralMin() + 0.2e-3);
-    ASSERT_TRUE(right.has_value());
-    EXPECT_NE(right->find("right wheel is climbing"), std::string::npos) << *right;
-    const auto left = at(contact.table().lateralMax() - 0.2e-3);
-    ASSERT_TRUE(left.has_value());
-    EXPECT_NE(left->find("left wheel is climbing"), std::string::npos) << *left;
+    // The same after a rebuild that left the rows' outer segments for later: locating a wheelset
+    // builds its table out far enough to find the ends it is near.
+    WheelsetTrackContact rebuilt(track, wheel, wheel, {1.360, 0.070, 0.46}, ContactModel{});
+    rebuilt.setWheelProfiles(wheel, wheel);
+    for (const WheelsetTrackContact* c : {&contact, &std::as_const(rebuilt)}) {
+        WheelsetTrackGeometry g;
+        auto at = [&](double y) {
+            // At its rigid roll: where the wheel lies across its rail depends on the roll.
+            WheelsetContact rigid;
+            EXPECT_TRUE(contact.table().lookup(y, 0.0, rigid));
+            const auto [R, p] = inGround(*track, 5.0, rigid.pose);  // on the tangent: no widening
+            c->locate(R, p, 5.0, g);
+            return c->climbing(g);
+        };
+        EXPECT_FALSE(at(0.0).has_value());
+        const auto right = at(contact.table().lateralMin() + 0.2e-3);
+        ASSERT_TRUE(right.has_value());
+        EXPECT_NE(right->find("right wheel is climbing"), std::string::npos) << *right;
+        const auto left = at(contact.table().lateralMax() - 0.2e-3);
+        ASSERT_TRUE(left.has_value());
+        EXPECT_NE(left->find("left wheel is climbing"), std::string::npos) << *left;
+    }
+    EXPECT_EQ(rebuilt.table().lateralMin(), contact.table().lateralMin());
+    EXPECT_EQ(rebuilt.table().lateralMax(), contact.table().lateralMax());
 }
 
 TEST(WheelsetTrackContact, SectionsLayingTheSameRailsShareOneTable) {
@@ -249,6 +258,7 @@ TEST(WheelsetTrackContact, SectionsLayingTheSameRailsShareOneTable) {
         for (double y : {-6e-3, 0.0, 2.5e-3, 7e-3})
             for (double yaw : {0.0, 4e-3}) {
                 WheelsetContact ca, cb;
+                for (const WheelsetTrackContact* c : {&a, &b}) c->table().prepare(c->geometry(), {y, 0.0, 0.0, yaw}, 0.46);
                 ASSERT_TRUE(a.table().lookup(y, yaw, ca));
                 ASSERT_TRUE(b.table().lookup(y, yaw, cb));
                 EXPECT_EQ(ca.pose.roll, cb.pose.roll) << "y " << y << " yaw " << yaw;

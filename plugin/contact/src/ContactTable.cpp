@@ -1,6 +1,7 @@
 #include "railwear/contact/ContactTable.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
@@ -32,6 +33,18 @@ void reserveWithRoom(std::vector<SeparationNode>& pool, std::size_t n) {
 
 }  // namespace
 
+ContactTable::RowState& ContactTable::RowState::operator=(const RowState& o) {
+    built = o.built.load();
+    needed = o.needed.load();
+    for (int d = 0; d < 2; ++d) {
+        reach[d] = o.reach[d].load();
+        neededReach[d] = o.neededReach[d].load();
+    }
+    first = o.first.load();
+    last = o.last.load();
+    return *this;
+}
+
 ContactTable& ContactTable::operator=(const ContactTable& other) {
     if (this == &other) return *this;
     options_ = other.options_;
@@ -44,66 +57,177 @@ ContactTable& ContactTable::operator=(const ContactTable& other) {
         if (!states_[j].built) continue;  // built when needed, from this table's geometry
         Row& row = rows_[j];
         const Row& from = other.rows_[j];
-        row.first = from.first;
-        row.last = from.last;
         row.nodes = from.nodes;
-        reserveWithRoom(row.pool, from.pool.size());
-        row.pool.assign(from.pool.begin(), from.pool.end());
+        row.pools.resize(from.pools.size());
+        for (std::size_t k = 0; k < row.pools.size(); ++k) {
+            reserveWithRoom(row.pools[k], from.pools[k].size());
+            row.pools[k].assign(from.pools[k].begin(), from.pools[k].end());
+        }
     }
     return *this;
+}
+
+int ContactTable::outerSegments() const {
+    return std::max(segmentOf(0, kLow), segmentOf(options_.lateralNodes - 1, kHigh));
+}
+
+int ContactTable::segmentOf(int lateral, RowSide side) const {
+    const int centre = options_.lateralNodes / 2;
+    const int d = side == kLow ? centre - lateral : lateral - centre;
+    return d <= kSegmentNodes ? 0 : (d - kSegmentNodes - 1) / kSegmentNodes + 1;
+}
+
+std::pair<int, int> ContactTable::builtSpan(std::size_t row) const {
+    const int ny = options_.lateralNodes, centre = ny / 2;
+    const RowState& st = states_[row];
+    const int lo = centre - kSegmentNodes * (1 + st.reach[kLow].load(std::memory_order_acquire));
+    const int hi = centre + kSegmentNodes * (1 + st.reach[kHigh].load(std::memory_order_acquire));
+    return {std::max({0, lo, st.first.load(std::memory_order_relaxed)}),
+            std::min({ny - 1, hi, st.last.load(std::memory_order_relaxed)})};
 }
 
 void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
     lateralStep_ = 2.0 * options_.lateralRange / (options_.lateralNodes - 1);
     separationStep_ = geometry.options().separationStep;
     absentGap_ = geometry.options().candidateGapLimit;
-    const std::size_t n = options_.yawNodes.size();
+    const std::size_t n = options_.yawNodes.size(), had = states_.size();
     rows_.resize(n);
     states_.resize(n);
-    std::vector<std::size_t> now;
+    const int outer = outerSegments();
+    for (std::size_t j = had; j < n; ++j)  // a new table: every row whole
+        for (auto& reach : states_[j].neededReach) reach = outer;
+    struct Job {
+        std::size_t row;
+        std::array<int, 2> reach;
+    };
+    std::vector<Job> now;
     for (std::size_t j = 0; j < n; ++j) {
-        if (j < 2 || states_[j].needed) now.push_back(j);  // a look-up at zero yaw reads rows 0 and 1
-        states_[j].built = false;
-        states_[j].needed = false;
+        RowState& st = states_[j];
+        if (j < 2 || st.needed)  // a look-up at zero yaw reads rows 0 and 1
+            now.push_back({j, {st.neededReach[kLow].load(), st.neededReach[kHigh].load()}});
+        st.built = false;
+        st.needed = false;
+        st.neededReach[kLow] = st.neededReach[kHigh] = 0;
     }
-    tbb::parallel_for(std::size_t(0), now.size(), [&](std::size_t m) { buildRow(geometry, now[m]); });
-    for (std::size_t j : now) states_[j].built = true;
+    tbb::parallel_for(std::size_t(0), now.size(), [&](std::size_t m) {
+        const Job& job = now[m];
+        buildCentre(geometry, job.row);
+        auto out = [&](RowSide side) {  // the two sides are independent beyond the centre segment
+            for (int k = 1; k <= job.reach[side] && states_[job.row].reach[side] < k; ++k)
+                buildSegment(geometry, job.row, side, k);
+        };
+        tbb::parallel_invoke([&] { out(kLow); }, [&] { out(kHigh); });
+    });
+    for (const Job& job : now) states_[job.row].built.store(true, std::memory_order_release);
 }
 
-void ContactTable::prepare(const WheelsetContactGeometry& geometry, double yaw) const {
-    const auto [j, j1] = bracket(yaw);
-    for (std::size_t r : {j, j1}) {
+namespace {
+
+// Raises `value` to at least `k` (several threads may at once).
+void raise(std::atomic<int>& value, int k) {
+    int current = value.load(std::memory_order_relaxed);
+    while (current < k && !value.compare_exchange_weak(current, k, std::memory_order_relaxed)) {}
+}
+
+}  // namespace
+
+void ContactTable::prepare(const WheelsetContactGeometry& geometry, const WheelsetPose& pose, double radius) const {
+    const auto [j, j1] = bracket(pose.yaw);
+    for (std::size_t r : {std::size_t(0), j, j1}) {
         RowState& state = states_[r];
         if (!state.needed.load(std::memory_order_relaxed)) state.needed.store(true, std::memory_order_relaxed);
         if (state.built.load(std::memory_order_acquire)) continue;
         const std::lock_guard<std::mutex> hold(state.lock);
         if (state.built.load(std::memory_order_relaxed)) continue;  // another thread built it meanwhile
-        buildRow(geometry, r);
+        buildCentre(geometry, r);
         state.built.store(true, std::memory_order_release);
+    }
+    // Out to a margin beyond the nodes the look-ups read: y's cell, and the aligned walk's
+    // nodes, which can be known only as far as the rows are built; so until nothing grows.
+    const int margin = static_cast<int>(std::ceil(kReadMargin / lateralStep_));
+    auto cover = [&](std::size_t r, int lo, int hi) {
+        const int ny = options_.lateralNodes;
+        const int low = segmentOf(std::max(lo - margin, 0), kLow);
+        const int high = segmentOf(std::min(hi + margin, ny - 1), kHigh);
+        raise(states_[r].neededReach[kLow], low);
+        raise(states_[r].neededReach[kHigh], high);
+        const bool grewLow = extend(geometry, r, kLow, low);
+        return extend(geometry, r, kHigh, high) || grewLow;
+    };
+    const int at = static_cast<int>(std::floor((pose.y + options_.lateralRange) / lateralStep_));
+    cover(0, at, at + 1);  // the zero-yaw row's ends tell a climbing wheel (lateralMin, lateralMax)
+    for (bool grew = true; grew;) {
+        const AlignedWalk walk = walkAligned(yawRows(pose.yaw), pose, radius);
+        const int lo = std::min(at, walk.lo), hi = std::max(at + 1, walk.hi);
+        grew = cover(j, lo, hi);
+        if (j1 != j) grew = cover(j1, lo, hi) || grew;
     }
 }
 
-void ContactTable::noteNeedsOf(const ContactTable& copy) const {
-    for (std::size_t j = 0; j < states_.size() && j < copy.states_.size(); ++j)
-        if (copy.states_[j].needed.load(std::memory_order_relaxed)) states_[j].needed.store(true, std::memory_order_relaxed);
+bool ContactTable::extend(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const {
+    RowState& state = states_[row];
+    if (state.reach[side].load(std::memory_order_acquire) >= k) return false;
+    const std::lock_guard<std::mutex> hold(state.lock);
+    bool grew = false;
+    for (int next; (next = state.reach[side].load(std::memory_order_relaxed) + 1) <= k; grew = true)
+        buildSegment(geometry, row, side, next);
+    return grew;
 }
 
-void ContactTable::buildRow(const WheelsetContactGeometry& geometry, std::size_t j) const {
+void ContactTable::noteNeedsOf(const ContactTable& copy) const {
+    for (std::size_t j = 0; j < states_.size() && j < copy.states_.size(); ++j) {
+        const RowState& c = copy.states_[j];
+        if (c.needed.load(std::memory_order_relaxed)) states_[j].needed.store(true, std::memory_order_relaxed);
+        for (int d = 0; d < 2; ++d) raise(states_[j].neededReach[d], c.neededReach[d].load(std::memory_order_relaxed));
+    }
+}
+
+void ContactTable::buildCentre(const WheelsetContactGeometry& geometry, std::size_t j) const {
     const int ny = options_.lateralNodes, centre = ny / 2;
     Row& row = rows_[j];
+    RowState& state = states_[j];
     row.nodes.assign(ny, Node{});
-    row.first = 0;
-    row.last = ny - 1;
-    std::vector<SeparationNode>& pool = row.pool;
-    pool.clear();
-    ContactWorkspace ws;
-    WheelsetContact contact;
-    // March outwards from the centre, so that the nodes nearer the centre are solved first.
-    for (int m = 0; m < ny; ++m) {
-        const int i = m <= centre ? centre - m : m;
-        if (i < row.first || i > row.last) continue;  // beyond where a wheel left its rail
-        // Each node starts from the roll of the nodes before it, extrapolated.
-        const int inward = m <= centre ? 1 : -1;
+    row.pools.resize(2 * outerSegments() + 1);
+    for (auto& pool : row.pools) pool.clear();
+    state.first = 0;
+    state.last = ny - 1;
+    buildNodes(geometry, j, centre, std::max(0, centre - kSegmentNodes), 0);
+    buildNodes(geometry, j, centre + 1, std::min(ny - 1, centre + kSegmentNodes), 0);
+    // A side whose end is found is whole; a row within its centre segment has no other.
+    const int outer = outerSegments();
+    state.reach[kLow].store(state.first > 0 || outer == 0 ? outer : 0, std::memory_order_release);
+    state.reach[kHigh].store(state.last < ny - 1 || outer == 0 ? outer : 0, std::memory_order_release);
+}
+
+void ContactTable::buildSegment(const WheelsetContactGeometry& geometry, std::size_t j, RowSide side, int k) const {
+    const int ny = options_.lateralNodes, centre = ny / 2;
+    RowState& state = states_[j];
+    if (side == kLow)
+        buildNodes(geometry, j, centre - k * kSegmentNodes - 1, std::max(0, centre - (k + 1) * kSegmentNodes),
+                   poolOf(side, k));
+    else
+        buildNodes(geometry, j, centre + k * kSegmentNodes + 1,
+                   std::min(ny - 1, centre + (k + 1) * kSegmentNodes), poolOf(side, k));
+    const bool ended = side == kLow ? state.first > 0 : state.last < ny - 1;
+    state.reach[side].store(ended ? outerSegments() : k, std::memory_order_release);
+}
+
+void ContactTable::buildNodes(const WheelsetContactGeometry& geometry, std::size_t j, int from, int to,
+                              int segment) const {
+    const int centre = options_.lateralNodes / 2;
+    Row& row = rows_[j];
+    RowState& state = states_[j];
+    std::vector<SeparationNode>& pool = row.pools[segment];
+    // Scratch of the rigid search, kept per thread: a segment is too short to pay for its
+    // half megabyte of fresh storage.
+    thread_local ContactWorkspace ws;
+    thread_local WheelsetContact contact;
+    const int step = to >= from ? 1 : -1;
+    for (int i = from; step > 0 ? i <= to : i >= to; i += step) {
+        if (i < centre ? i < state.first : i > state.last) return;  // beyond where a wheel left its rail
+        // Each node starts from the roll of the nodes inside it, extrapolated.
+        const int m = i <= centre ? centre - i : i;  // its place in a march from the centre outwards
+        const int inward = i <= centre ? 1 : -1;
         double guess = 0.0;
         if (m > 0) guess = row.nodes[i + inward].pose.roll;
         if (m > 1) guess = 2.0 * guess - row.nodes[i + 2 * inward].pose.roll;
@@ -115,8 +239,8 @@ void ContactTable::buildRow(const WheelsetContactGeometry& geometry, std::size_t
             // Far out a wheel climbs off its rail: at this yaw the table ends there (a lookup
             // beyond is a derailment). Near the centre the profiles cannot be in contact at all.
             if (std::abs(y) < kMinimumRange) throw;
-            (i < centre ? row.first : row.last) = i < centre ? i + 1 : i - 1;
-            continue;
+            (i < centre ? state.first : state.last) = i < centre ? i + 1 : i - 1;
+            return;
         }
         geometry.evaluate(pose, contact, ws);
         Node& n = row.nodes[i];
@@ -144,6 +268,11 @@ void ContactTable::buildRow(const WheelsetContactGeometry& geometry, std::size_t
             }
         }
     }
+}
+
+const SeparationNode* ContactTable::poolFor(int lateral, int yaw) const {
+    const RowSide side = lateral < options_.lateralNodes / 2 ? kLow : kHigh;
+    return rows_[yaw].pools[poolOf(side, segmentOf(lateral, side))].data();
 }
 
 namespace {
@@ -190,9 +319,15 @@ ContactTable::YawRows ContactTable::yawRows(double yaw) const {
         r.v = (a * a - lo * lo) / (hi * hi - lo * lo);
         r.vOdd = (a - lo) / (hi - lo);
     }
-    // Lateral: inside the range both rows cover.
-    r.first = std::max(rows_[j].first, rows_[j1].first);
-    r.last = std::min(rows_[j].last, rows_[j1].last);
+    // Lateral: inside the range both rows cover, as far as they are built.
+    const auto [lo, hi] = builtSpan(j);
+    const auto [lo1, hi1] = builtSpan(j1);
+    r.first = std::max(lo, lo1);
+    r.last = std::min(hi, hi1);
+    const int outer = outerSegments();
+    for (RowSide side : {kLow, kHigh})
+        r.open[side] = states_[j].reach[side].load(std::memory_order_relaxed) < outer ||
+                       states_[j1].reach[side].load(std::memory_order_relaxed) < outer;
     return r;
 }
 
@@ -211,7 +346,8 @@ double ContactTable::blendPose(const Cell& c, double WheelsetPose::*field) const
     return (1 - c.w) * rowPose(c.rows, c.i, field) + c.w * rowPose(c.rows, c.i + 1, field);
 }
 
-std::optional<ContactTable::Cell> ContactTable::alignedCell(const WheelsetPose& pose, double radius) const {
+ContactTable::AlignedWalk ContactTable::walkAligned(const YawRows& rows, const WheelsetPose& pose,
+                                                   double radius) const {
     // F(y') = y' + r·φ_rigid(y') − (y + r·φ) is continuous, linear between the nodes, and
     // increasing wherever dφ_rigid/dy' > −1/r (a rigid roll changes by far less per metre, even
     // on hollow worn wheels). One Newton step from y lands near the root; from there the nodes
@@ -221,16 +357,29 @@ std::optional<ContactTable::Cell> ContactTable::alignedCell(const WheelsetPose& 
     // and not in the next: the full sample's worn flange in R350 switched a wheel's load between
     // 25 and 650 kN across microseconds. The root lies beyond the table if F keeps its sign at
     // the end; a wheelset beyond the table itself is off it, whatever its roll.
-    const YawRows rows = yawRows(pose.yaw);
     const std::optional<Cell> start = cell(rows, pose.y);
-    if (!start) return std::nullopt;
+    const int at = static_cast<int>(std::floor((pose.y + options_.lateralRange) / lateralStep_));
+    AlignedWalk walk{std::nullopt, at, at + 1};
+    if (!start) return walk;
     const double target = pose.y + radius * pose.roll;
-    auto f = [&](int i) { return -options_.lateralRange + i * lateralStep_ + radius * rowPose(rows, i, &WheelsetPose::roll) - target; };
+    auto f = [&](int i) {
+        walk.lo = std::min(walk.lo, i);
+        walk.hi = std::max(walk.hi, i);
+        return -options_.lateralRange + i * lateralStep_ + radius * rowPose(rows, i, &WheelsetPose::roll) - target;
+    };
+    // Where the walk would go beyond the nodes it may read, it needs the next one: prepare()
+    // builds it, a look-up throws unless the row ends there.
+    auto beyond = [&](int needed) {
+        walk.lo = std::min(walk.lo, needed);
+        walk.hi = std::max(walk.hi, needed);
+    };
     int i = start->i;
     double fLo = f(i), fHi = f(i + 1);
     if (fHi > fLo) {  // Newton's step in the start cell
-        const double u = i - fLo / (fHi - fLo);
-        const int next = static_cast<int>(std::clamp(std::floor(u), double(rows.first), double(rows.last - 1)));
+        const double u = std::clamp(std::floor(i - fLo / (fHi - fLo)), -1.0, double(options_.lateralNodes));
+        beyond(static_cast<int>(u));
+        beyond(static_cast<int>(u) + 1);
+        const int next = static_cast<int>(std::clamp(u, double(rows.first), double(rows.last - 1)));
         if (next != i) {
             i = next;
             fLo = f(i);
@@ -238,21 +387,44 @@ std::optional<ContactTable::Cell> ContactTable::alignedCell(const WheelsetPose& 
         }
     }
     for (; fLo > 0.0; fHi = fLo, fLo = f(--i))
-        if (i == rows.first) return std::nullopt;
+        if (i == rows.first) {
+            beyond(i - 1);
+            return walk;
+        }
     for (; fHi < 0.0; fLo = fHi, fHi = f(++i + 1))
-        if (i + 1 == rows.last) return std::nullopt;
-    return Cell{rows, i, fHi > fLo ? -fLo / (fHi - fLo) : 0.0};
+        if (i + 1 == rows.last) {
+            beyond(i + 2);
+            return walk;
+        }
+    walk.cell = Cell{rows, i, fHi > fLo ? -fLo / (fHi - fLo) : 0.0};
+    return walk;
+}
+
+void ContactTable::requireBuilt(const YawRows& rows, int lo, int hi) const {
+    // Nodes outside the table's range are off it, built or not.
+    const int a = std::max(lo, 0), b = std::min(hi, options_.lateralNodes - 1);
+    if (a > b || !((rows.open[kLow] && a < rows.first) || (rows.open[kHigh] && b > rows.last))) return;
+    throw Error("contact table: the look-up reads lateral nodes " + std::to_string(lo) + " to " +
+                std::to_string(hi) + " of the yaw rows at " + std::to_string(1e3 * options_.yawNodes[rows.j]) +
+                " and " + std::to_string(1e3 * options_.yawNodes[rows.j1]) + " mrad, built only from " +
+                std::to_string(rows.first) + " to " + std::to_string(rows.last) + ": prepare() was not called for it");
 }
 
 bool ContactTable::lookupAligned(const WheelsetPose& pose, double radius, WheelsetContact& out) const {
-    const std::optional<Cell> c = alignedCell(pose, radius);
-    if (!c) return false;
-    fill(*c, -options_.lateralRange + (c->i + c->w) * lateralStep_, pose.yaw, out);
+    const YawRows rows = yawRows(pose.yaw);
+    const AlignedWalk walk = walkAligned(rows, pose, radius);
+    requireBuilt(rows, walk.lo, walk.hi);
+    if (!walk.cell) return false;
+    const Cell& c = *walk.cell;
+    fill(c, -options_.lateralRange + (c.i + c.w) * lateralStep_, pose.yaw, out);
     return true;
 }
 
 bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
-    const std::optional<Cell> c = cell(yawRows(yaw), y);
+    const YawRows rows = yawRows(yaw);
+    const int at = static_cast<int>(std::floor((y + options_.lateralRange) / lateralStep_));
+    requireBuilt(rows, at, at + 1);
+    const std::optional<Cell> c = cell(rows, y);
     if (c) fill(*c, y, yaw, out);
     return c.has_value();
 }
@@ -267,11 +439,10 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
         const SeparationNode* pool;  // of its yaw row
         double weight, oddWeight;
     };
-    const SeparationNode *pool = rows_[j].pool.data(), *pool1 = rows_[j1].pool.data();
-    std::array<Source, 4> sources{{{&node(i, j), pool, (1 - w) * (1 - v), (1 - w) * (1 - vOdd)},
-                                   {&node(i + 1, j), pool, w * (1 - v), w * (1 - vOdd)},
-                                   {&node(i, j1), pool1, (1 - w) * v, (1 - w) * vOdd},
-                                   {&node(i + 1, j1), pool1, w * v, w * vOdd}}};
+    std::array<Source, 4> sources{{{&node(i, j), poolFor(i, j), (1 - w) * (1 - v), (1 - w) * (1 - vOdd)},
+                                   {&node(i + 1, j), poolFor(i + 1, j), w * (1 - v), w * (1 - vOdd)},
+                                   {&node(i, j1), poolFor(i, j1), (1 - w) * v, (1 - w) * vOdd},
+                                   {&node(i + 1, j1), poolFor(i + 1, j1), w * v, w * vOdd}}};
     // The nodes that weigh, in a fixed order: points are matched the same way across the whole
     // cell, so the blend changes continuously with the weights.
     int nSources = 0;

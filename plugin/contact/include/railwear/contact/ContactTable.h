@@ -6,9 +6,11 @@
 /// one of them changes (every wear step).
 ///
 /// A rebuild recomputes at once the yaw rows that look-ups needed since the previous one (a
-/// wheelset on tangent track keeps within the first two); the others are recomputed when a
-/// look-up first needs them (prepare()). A row's content depends only on the profiles, not on
-/// when or by which thread it is built.
+/// wheelset on tangent track keeps within the first two), each as far out laterally as they
+/// were needed; the rest is computed when a look-up first needs it (prepare()). A row is built
+/// from its centre outwards in segments of kSegmentNodes nodes, a node starting from the nodes
+/// inside it, so that its content depends only on the profiles, not on how far out, when or by
+/// which thread it is built: a wheelset on tangent track reads about a third of a row.
 ///
 /// Lookup interpolates linearly in y and in yaw² (the cross-section geometry is even in yaw;
 /// the longitudinal contact position is odd and changes sign with it). Contact points of
@@ -24,6 +26,7 @@
 /// across the rail where the rolled wheel does, so that first order is left mainly the tilt and
 /// the height (and a lateral rest of about (r_contact − r)·Δφ).
 
+#include <array>
 #include <atomic>
 #include <mutex>
 #include <optional>
@@ -62,38 +65,46 @@ public:
     ContactTable& operator=(const ContactTable& other);
 
     /// Recomputes the nodes from the geometry's current profiles (in the same storage): at once
-    /// the first two yaw rows and those that look-ups needed since the last rebuild (after
-    /// construction: every row), in parallel, each into its own storage; the others when
-    /// prepare() first needs them. Each row is marched from the centre outwards, a node starting
-    /// from the rolls of the two nodes inside it.
+    /// the first two yaw rows and those that look-ups needed since the last rebuild, as far out
+    /// as they were needed (after construction: every row, whole), in parallel, each into its
+    /// own storage; the rest when prepare() first needs it.
     void rebuild(const WheelsetContactGeometry& geometry);
 
-    /// Builds the yaw rows that a look-up at `yaw` reads where a rebuild left them for later,
-    /// from `geometry` (the one the table was last rebuilt from), and notes them as needed, so
-    /// that the next rebuild recomputes them at once. Several threads may call it at once.
-    void prepare(const WheelsetContactGeometry& geometry, double yaw) const;
+    /// Builds what lookup(pose.y, pose.yaw) and lookupAligned(pose, radius) read where a
+    /// rebuild left it for later — the yaw rows, and their nodes out to kReadMargin beyond the
+    /// lateral positions read and the zero-yaw row's out to kReadMargin beyond pose.y, so that
+    /// lateralMin() and lateralMax() are exact within that margin — from `geometry` (the one
+    /// the table was last rebuilt from), and notes them as needed, so that the next rebuild
+    /// recomputes them at once. Several threads may call it at once.
+    void prepare(const WheelsetContactGeometry& geometry, const WheelsetPose& pose, double radius) const;
 
-    /// Notes as needed the yaw rows that `copy` (a copy of this table serving another section)
-    /// needed, so that this table's next rebuild computes them at once for the next copy.
+    /// Notes as needed what `copy` (a copy of this table serving another section) needed, so
+    /// that this table's next rebuild computes it at once for the next copy.
     void noteNeedsOf(const ContactTable& copy) const;
 
     /// Rigid-contact geometry at lateral displacement y and yaw. Returns false outside the
     /// table's lateral range (yaw beyond the last node is clamped to it). Where the rigid
     /// contact cannot be found far out (a wheel climbing off its rail), the range ends before.
-    /// @throws Error if a yaw row it reads waits for prepare().
+    /// @throws Error if it reads nodes that wait for prepare().
     bool lookup(double y, double yaw, WheelsetContact& out) const;
 
     /// The rigid-contact geometry whose wheels lie across their rails where those of `pose` do:
     /// at y' with y' + r·φ_rigid(y') = y + r·φ (r the wheels' nominal rolling radius [m]), so
     /// that a roll of `pose` away from the rigid one is left as a tilt. Returns false where y'
-    /// is outside the table's range. @throws Error if a yaw row it reads waits for prepare().
+    /// is outside the table's range. @throws Error if it reads nodes that wait for prepare().
     bool lookupAligned(const WheelsetPose& pose, double radius, WheelsetContact& out) const;
 
     /// The lateral range covered at zero yaw: the options' range, less where a wheel climbed
-    /// off its rail (at larger yaw it may end sooner).
-    double lateralMin() const { return -options_.lateralRange + rows_.front().first * lateralStep_; }
-    double lateralMax() const { return -options_.lateralRange + rows_.front().last * lateralStep_; }
+    /// off its rail (at larger yaw it may end sooner). Where the zero-yaw row is not yet built
+    /// out to its end, the options' range on that side.
+    double lateralMin() const { return -options_.lateralRange + states_.front().first * lateralStep_; }
+    double lateralMax() const { return -options_.lateralRange + states_.front().last * lateralStep_; }
     const Options& options() const { return options_; }
+
+    /// Nodes of a row's lateral segment, and of each side of its centre segment.
+    static constexpr int kSegmentNodes = 20;
+    /// prepare() builds this far beyond the lateral positions a look-up reads [m].
+    static constexpr double kReadMargin = 1e-3;
 
 private:
     struct NodePoint {
@@ -113,31 +124,37 @@ private:
         std::array<int, 2> count{};
         std::array<std::array<NodePoint, kMaxContactPoints>, 2> points;
     };
-    /// One yaw row: its nodes, their separation functions and the lateral nodes it covers.
+    /// One yaw row: its nodes and their separation functions, a pool per lateral segment
+    /// (segment 0 the centre one, then 2k − 1 and 2k the k-th on the left and the right), so
+    /// that building a segment moves no storage that look-ups read.
     struct Row {
         std::vector<Node> nodes;
-        std::vector<SeparationNode> pool;
-        int first = 0, last = 0;  // valid lateral nodes
+        std::vector<std::vector<SeparationNode>> pools;
     };
-    /// Whether a row is built from the current profiles, and whether a look-up needed it since
-    /// the last rebuild. Copies carry the flags; each table has its own locks.
+    /// Sides of a row's centre: towards node 0 and towards the last node.
+    enum RowSide { kLow = 0, kHigh = 1 };
+    /// How far a row is built from the current profiles, and how far look-ups needed it since
+    /// the last rebuild: its centre segment (built, needed) and the outer segments on each side
+    /// (reach, neededReach), and the lateral nodes where a wheel left its rail (first, last:
+    /// the row's ends where found, the table's ends before). A side whose end is found is built
+    /// whole. Copies carry the state; each table has its own locks.
     struct RowState {
         std::atomic<bool> built{false}, needed{true};
+        std::array<std::atomic<int>, 2> reach{}, neededReach{};
+        std::atomic<int> first{0}, last{0};
         std::mutex lock;
         RowState() = default;
-        RowState(const RowState& o) : built(o.built.load()), needed(o.needed.load()) {}
-        RowState& operator=(const RowState& o) {
-            built = o.built.load();
-            needed = o.needed.load();
-            return *this;
-        }
+        RowState(const RowState& o) { *this = o; }
+        RowState& operator=(const RowState& o);
     };
     /// The yaw rows that (|yaw|) falls between, their weights (in yaw² for even quantities, in
-    /// yaw for odd ones) and the lateral nodes both rows cover.
+    /// yaw for odd ones) and the lateral nodes both rows cover, as far as they are built; open
+    /// where they end only because they are not built further.
     struct YawRows {
         int j = 0, j1 = 0;
         double v = 0.0, vOdd = 0.0;
         int first = 0, last = 0;
+        std::array<bool, 2> open{};
     };
     /// Where (y, yaw) falls in the grid: the rows, the lower lateral node and its weight.
     struct Cell {
@@ -152,12 +169,34 @@ private:
     /// A pose field of yaw rows `r` at lateral node i, and blended over the cell's four nodes.
     double rowPose(const YawRows& r, int i, double WheelsetPose::*field) const;
     double blendPose(const Cell& c, double WheelsetPose::*field) const;
-    /// The cell of lookupAligned()'s y' (computed once for its yaw rows), and the blend of a cell.
-    std::optional<Cell> alignedCell(const WheelsetPose& pose, double radius) const;
+    /// lookupAligned()'s walk to the cell of y' (computed once for its yaw rows): the cell if
+    /// found, and the lowest and highest lateral nodes the walk read.
+    struct AlignedWalk {
+        std::optional<Cell> cell;
+        int lo = 0, hi = 0;
+    };
+    AlignedWalk walkAligned(const YawRows& rows, const WheelsetPose& pose, double radius) const;
     void fill(const Cell& c, double y, double yaw, WheelsetContact& out) const;
-    void buildRow(const WheelsetContactGeometry& geometry, std::size_t row) const;
+    /// Throws unless the nodes lo..hi that a look-up read are built (or beyond the row's ends).
+    void requireBuilt(const YawRows& rows, int lo, int hi) const;
+
+    /// Row building: the centre segment of a fresh row, one outer segment on a side, and the
+    /// nodes from..to (in march order, from the centre outwards) of which they consist.
+    void buildCentre(const WheelsetContactGeometry& geometry, std::size_t row) const;
+    void buildSegment(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const;
+    void buildNodes(const WheelsetContactGeometry& geometry, std::size_t row, int from, int to, int segment) const;
+    /// Builds a built row's side out to its k-th outer segment; whether it built any.
+    bool extend(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const;
+    /// The outer segment a lateral node lies in on a side (0: the centre segment), the number
+    /// of outer segments per side, and a segment's pool index.
+    int segmentOf(int lateral, RowSide side) const;
+    int outerSegments() const;
+    static int poolOf(RowSide side, int k) { return k == 0 ? 0 : 2 * k - 1 + side; }
+    /// The lateral nodes of a row that are built: lowest and highest.
+    std::pair<int, int> builtSpan(std::size_t row) const;
 
     const Node& node(int lateral, int yaw) const { return rows_[yaw].nodes[lateral]; }
+    const SeparationNode* poolFor(int lateral, int yaw) const;
 
     /// Within this of the centre every node must solve [m].
     static constexpr double kMinimumRange = 3e-3;
