@@ -351,10 +351,21 @@ TEST(ContactTable, RowsAreBuiltOutwardsAsFarAsLookUpsRead) {
     EXPECT_TRUE(t.lookup(-1.5e-3, 0.0, a));                // the centre segment is built ...
     EXPECT_THROW(t.lookupAligned({-1.5e-3, 0.0, -20e-3, 0.0}, 0.46, a), Error);  // ... but rolled, y' lies beyond
     EXPECT_FALSE(t.lookup(31e-3, 0.0, a));                // beyond the table, built or not
+    // Threads building the same rows out to where their look-ups read, each along with its
+    // look-up, get what the whole table gives.
     std::vector<WheelsetPose> poses;
-    for (int k = 0; k < 16; ++k) poses.push_back({-20e-3 + k * 2.7e-3, 0.0, 1e-3 * (k % 5 - 2), 0.003 * (k % 3)});
-    tbb::parallel_for(0, 16, [&](int k) { t.prepare(g, poses[k], 0.46); });
-    for (const WheelsetPose& pose : poses) same(pose);
+    for (int k = 0; k < 32; ++k) poses.push_back({-20e-3 + (k % 16) * 2.7e-3, 0.0, 1e-3 * (k % 5 - 2), 0.003 * (k % 3)});
+    std::vector<WheelsetPose> found(poses.size());
+    tbb::parallel_for(std::size_t(0), poses.size(), [&](std::size_t k) {
+        WheelsetContact c;
+        if (t.lookupAligned(g, poses[k], 0.46, c)) found[k] = c.pose;
+    });
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+        ASSERT_TRUE(whole.lookupAligned(poses[k], 0.46, b));
+        EXPECT_EQ(found[k].y, b.pose.y) << k;
+        EXPECT_EQ(found[k].roll, b.pose.roll) << k;
+        same(poses[k]);
+    }
 }
 
 // A table of two wheels worn as `file` (tests/data) against the synthetic worn R65 and an R65

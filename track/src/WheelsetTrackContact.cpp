@@ -142,9 +142,7 @@ void WheelsetTrackContact::locate(const Eigen::Matrix3d& rotation, const Eigen::
         // Against a rail that rolls on its own, the wheelset's roll relative to it departs from
         // the rigid one by milliradians: the table entry is the one where the wheel lies across
         // the rail as the rolled wheel does.
-        const double radius = geometry_.dimensions().nominalRadius;
-        table_.prepare(geometry_, pose, radius);
-        if (!table_.lookupAligned(pose, radius, out.contact[k]))
+        if (!table_.lookupAligned(geometry_, pose, geometry_.dimensions().nominalRadius, out.contact[k]))
             throw Error("at station " + std::to_string(out.placement.s) + " m the wheelset is " +
                         mm(pose.y) + " off the " + toString(side) +
                         " rail's centred position at yaw " + std::to_string(1e3 * pose.yaw) +

@@ -18,6 +18,7 @@ ContactTable::ContactTable(const WheelsetContactGeometry& geometry, Options opti
     if (options_.yawNodes.empty() || options_.yawNodes.front() != 0.0 ||
         !std::is_sorted(options_.yawNodes.begin(), options_.yawNodes.end()))
         throw Error("contact table yaw nodes must ascend from 0");
+    outerSegments_ = std::max(segmentOf(0, kLow), segmentOf(options_.lateralNodes - 1, kHigh));
     rebuild(geometry);
 }
 
@@ -51,6 +52,7 @@ ContactTable& ContactTable::operator=(const ContactTable& other) {
     lateralStep_ = other.lateralStep_;
     separationStep_ = other.separationStep_;
     absentGap_ = other.absentGap_;
+    outerSegments_ = other.outerSegments_;
     states_ = other.states_;
     rows_.resize(other.rows_.size());
     for (std::size_t j = 0; j < rows_.size(); ++j) {
@@ -65,10 +67,6 @@ ContactTable& ContactTable::operator=(const ContactTable& other) {
         }
     }
     return *this;
-}
-
-int ContactTable::outerSegments() const {
-    return std::max(segmentOf(0, kLow), segmentOf(options_.lateralNodes - 1, kHigh));
 }
 
 int ContactTable::segmentOf(int lateral, RowSide side) const {
@@ -93,9 +91,8 @@ void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
     const std::size_t n = options_.yawNodes.size(), had = states_.size();
     rows_.resize(n);
     states_.resize(n);
-    const int outer = outerSegments();
     for (std::size_t j = had; j < n; ++j)  // a new table: every row whole
-        for (auto& reach : states_[j].neededReach) reach = outer;
+        for (auto& reach : states_[j].neededReach) reach = outerSegments_;
     struct Job {
         std::size_t row;
         std::array<int, 2> reach;
@@ -132,6 +129,18 @@ void raise(std::atomic<int>& value, int k) {
 }  // namespace
 
 void ContactTable::prepare(const WheelsetContactGeometry& geometry, const WheelsetPose& pose, double radius) const {
+    preparedWalk(geometry, pose, radius);
+}
+
+bool ContactTable::lookupAligned(const WheelsetContactGeometry& geometry, const WheelsetPose& pose, double radius,
+                                 WheelsetContact& out) const {
+    const AlignedWalk walk = preparedWalk(geometry, pose, radius);
+    if (walk.cell) fill(*walk.cell, -options_.lateralRange + (walk.cell->i + walk.cell->w) * lateralStep_, pose.yaw, out);
+    return walk.cell.has_value();
+}
+
+ContactTable::AlignedWalk ContactTable::preparedWalk(const WheelsetContactGeometry& geometry, const WheelsetPose& pose,
+                                                     double radius) const {
     const auto [j, j1] = bracket(pose.yaw);
     for (std::size_t r : {std::size_t(0), j, j1}) {
         RowState& state = states_[r];
@@ -143,35 +152,42 @@ void ContactTable::prepare(const WheelsetContactGeometry& geometry, const Wheels
         state.built.store(true, std::memory_order_release);
     }
     // Out to a margin beyond the nodes the look-ups read: y's cell, and the aligned walk's
-    // nodes, which can be known only as far as the rows are built; so until nothing grows.
+    // nodes, which can be known only as far as the rows are built; so until nothing grows. The
+    // last walk is the look-up's: built further, the rows would give it the same nodes.
     const int margin = static_cast<int>(std::ceil(kReadMargin / lateralStep_));
-    auto cover = [&](std::size_t r, int lo, int hi) {
+    // The segments holding nodes lo..hi with the margin, noted as needed for the next rebuild
+    // and, unless `noteOnly`, built.
+    auto cover = [&](std::size_t r, int lo, int hi, bool noteOnly) {
         const int ny = options_.lateralNodes;
         const int low = segmentOf(std::max(lo - margin, 0), kLow);
         const int high = segmentOf(std::min(hi + margin, ny - 1), kHigh);
         raise(states_[r].neededReach[kLow], low);
         raise(states_[r].neededReach[kHigh], high);
-        const bool grewLow = extend(geometry, r, kLow, low);
-        return extend(geometry, r, kHigh, high) || grewLow;
+        if (noteOnly) return;
+        extend(geometry, r, kLow, low);
+        extend(geometry, r, kHigh, high);
     };
     const int at = static_cast<int>(std::floor((pose.y + options_.lateralRange) / lateralStep_));
-    cover(0, at, at + 1);  // the zero-yaw row's ends tell a climbing wheel (lateralMin, lateralMax)
-    for (bool grew = true; grew;) {
-        const AlignedWalk walk = walkAligned(yawRows(pose.yaw), pose, radius);
+    cover(0, at, at + 1, false);  // the zero-yaw row's ends tell a climbing wheel (lateralMin, lateralMax)
+    for (;;) {
+        const YawRows rows = yawRows(pose.yaw);
+        const AlignedWalk walk = walkAligned(rows, pose, radius);
         const int lo = std::min(at, walk.lo), hi = std::max(at + 1, walk.hi);
-        grew = cover(j, lo, hi);
-        if (j1 != j) grew = cover(j1, lo, hi) || grew;
+        // Done when the rows this walk saw held what it read (other threads may have built them
+        // further since: nothing left to build then does not mean this walk had what it needed).
+        const bool done = holds(rows, lo - margin, hi + margin);
+        cover(j, lo, hi, done);
+        if (j1 != j) cover(j1, lo, hi, done);
+        if (done) return walk;
     }
 }
 
-bool ContactTable::extend(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const {
+void ContactTable::extend(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const {
     RowState& state = states_[row];
-    if (state.reach[side].load(std::memory_order_acquire) >= k) return false;
+    if (state.reach[side].load(std::memory_order_acquire) >= k) return;
     const std::lock_guard<std::mutex> hold(state.lock);
-    bool grew = false;
-    for (int next; (next = state.reach[side].load(std::memory_order_relaxed) + 1) <= k; grew = true)
+    for (int next; (next = state.reach[side].load(std::memory_order_relaxed) + 1) <= k;)
         buildSegment(geometry, row, side, next);
-    return grew;
 }
 
 void ContactTable::noteNeedsOf(const ContactTable& copy) const {
@@ -187,16 +203,16 @@ void ContactTable::buildCentre(const WheelsetContactGeometry& geometry, std::siz
     Row& row = rows_[j];
     RowState& state = states_[j];
     row.nodes.assign(ny, Node{});
-    row.pools.resize(2 * outerSegments() + 1);
+    row.pools.resize(2 * outerSegments_ + 1);
     for (auto& pool : row.pools) pool.clear();
     state.first = 0;
     state.last = ny - 1;
     buildNodes(geometry, j, centre, std::max(0, centre - kSegmentNodes), 0);
     buildNodes(geometry, j, centre + 1, std::min(ny - 1, centre + kSegmentNodes), 0);
     // A side whose end is found is whole; a row within its centre segment has no other.
-    const int outer = outerSegments();
-    state.reach[kLow].store(state.first > 0 || outer == 0 ? outer : 0, std::memory_order_release);
-    state.reach[kHigh].store(state.last < ny - 1 || outer == 0 ? outer : 0, std::memory_order_release);
+    const int whole = outerSegments_;
+    state.reach[kLow].store(state.first > 0 || whole == 0 ? whole : 0, std::memory_order_release);
+    state.reach[kHigh].store(state.last < ny - 1 || whole == 0 ? whole : 0, std::memory_order_release);
 }
 
 void ContactTable::buildSegment(const WheelsetContactGeometry& geometry, std::size_t j, RowSide side, int k) const {
@@ -204,12 +220,12 @@ void ContactTable::buildSegment(const WheelsetContactGeometry& geometry, std::si
     RowState& state = states_[j];
     if (side == kLow)
         buildNodes(geometry, j, centre - k * kSegmentNodes - 1, std::max(0, centre - (k + 1) * kSegmentNodes),
-                   poolOf(side, k));
+                   poolIndex(side, k));
     else
         buildNodes(geometry, j, centre + k * kSegmentNodes + 1,
-                   std::min(ny - 1, centre + (k + 1) * kSegmentNodes), poolOf(side, k));
+                   std::min(ny - 1, centre + (k + 1) * kSegmentNodes), poolIndex(side, k));
     const bool ended = side == kLow ? state.first > 0 : state.last < ny - 1;
-    state.reach[side].store(ended ? outerSegments() : k, std::memory_order_release);
+    state.reach[side].store(ended ? outerSegments_ : k, std::memory_order_release);
 }
 
 void ContactTable::buildNodes(const WheelsetContactGeometry& geometry, std::size_t j, int from, int to,
@@ -245,6 +261,7 @@ void ContactTable::buildNodes(const WheelsetContactGeometry& geometry, std::size
         geometry.evaluate(pose, contact, ws);
         Node& n = row.nodes[i];
         n.pose = pose;
+        n.pool = segment;
         for (int s = 0; s < 2; ++s) {
             const SideContact& sc = contact.sides[s];
             n.count[s] = sc.count;
@@ -268,11 +285,6 @@ void ContactTable::buildNodes(const WheelsetContactGeometry& geometry, std::size
             }
         }
     }
-}
-
-const SeparationNode* ContactTable::poolFor(int lateral, int yaw) const {
-    const RowSide side = lateral < options_.lateralNodes / 2 ? kLow : kHigh;
-    return rows_[yaw].pools[poolOf(side, segmentOf(lateral, side))].data();
 }
 
 namespace {
@@ -324,10 +336,9 @@ ContactTable::YawRows ContactTable::yawRows(double yaw) const {
     const auto [lo1, hi1] = builtSpan(j1);
     r.first = std::max(lo, lo1);
     r.last = std::min(hi, hi1);
-    const int outer = outerSegments();
     for (RowSide side : {kLow, kHigh})
-        r.open[side] = states_[j].reach[side].load(std::memory_order_relaxed) < outer ||
-                       states_[j1].reach[side].load(std::memory_order_relaxed) < outer;
+        r.open[side] = states_[j].reach[side].load(std::memory_order_relaxed) < outerSegments_ ||
+                       states_[j1].reach[side].load(std::memory_order_relaxed) < outerSegments_;
     return r;
 }
 
@@ -400,10 +411,14 @@ ContactTable::AlignedWalk ContactTable::walkAligned(const YawRows& rows, const W
     return walk;
 }
 
-void ContactTable::requireBuilt(const YawRows& rows, int lo, int hi) const {
+bool ContactTable::holds(const YawRows& rows, int lo, int hi) const {
     // Nodes outside the table's range are off it, built or not.
     const int a = std::max(lo, 0), b = std::min(hi, options_.lateralNodes - 1);
-    if (a > b || !((rows.open[kLow] && a < rows.first) || (rows.open[kHigh] && b > rows.last))) return;
+    return a > b || !((rows.open[kLow] && a < rows.first) || (rows.open[kHigh] && b > rows.last));
+}
+
+void ContactTable::requireBuilt(const YawRows& rows, int lo, int hi) const {
+    if (holds(rows, lo, hi)) return;
     throw Error("contact table: the look-up reads lateral nodes " + std::to_string(lo) + " to " +
                 std::to_string(hi) + " of the yaw rows at " + std::to_string(1e3 * options_.yawNodes[rows.j]) +
                 " and " + std::to_string(1e3 * options_.yawNodes[rows.j1]) + " mrad, built only from " +
@@ -439,10 +454,11 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
         const SeparationNode* pool;  // of its yaw row
         double weight, oddWeight;
     };
-    std::array<Source, 4> sources{{{&node(i, j), poolFor(i, j), (1 - w) * (1 - v), (1 - w) * (1 - vOdd)},
-                                   {&node(i + 1, j), poolFor(i + 1, j), w * (1 - v), w * (1 - vOdd)},
-                                   {&node(i, j1), poolFor(i, j1), (1 - w) * v, (1 - w) * vOdd},
-                                   {&node(i + 1, j1), poolFor(i + 1, j1), w * v, w * vOdd}}};
+    const Node &n00 = node(i, j), &n10 = node(i + 1, j), &n01 = node(i, j1), &n11 = node(i + 1, j1);
+    std::array<Source, 4> sources{{{&n00, separationsOf(n00, j), (1 - w) * (1 - v), (1 - w) * (1 - vOdd)},
+                                   {&n10, separationsOf(n10, j), w * (1 - v), w * (1 - vOdd)},
+                                   {&n01, separationsOf(n01, j1), (1 - w) * v, (1 - w) * vOdd},
+                                   {&n11, separationsOf(n11, j1), w * v, w * vOdd}}};
     // The nodes that weigh, in a fixed order: points are matched the same way across the whole
     // cell, so the blend changes continuously with the weights.
     int nSources = 0;

@@ -93,6 +93,9 @@ public:
     /// that a roll of `pose` away from the rigid one is left as a tilt. Returns false where y'
     /// is outside the table's range. @throws Error if it reads nodes that wait for prepare().
     bool lookupAligned(const WheelsetPose& pose, double radius, WheelsetContact& out) const;
+    /// prepare() and lookupAligned() in one: the same result, walking the nodes once.
+    bool lookupAligned(const WheelsetContactGeometry& geometry, const WheelsetPose& pose, double radius,
+                       WheelsetContact& out) const;
 
     /// The lateral range covered at zero yaw: the options' range, less where a wheel climbed
     /// off its rail (at larger yaw it may end sooner). Where the zero-yaw row is not yet built
@@ -121,6 +124,7 @@ private:
     static constexpr double kBasinDepth = 20e-6;
     struct Node {
         WheelsetPose pose;
+        int pool = 0;  // of its separation functions, in its yaw row
         std::array<int, 2> count{};
         std::array<std::array<NodePoint, kMaxContactPoints>, 2> points;
     };
@@ -176,8 +180,12 @@ private:
         int lo = 0, hi = 0;
     };
     AlignedWalk walkAligned(const YawRows& rows, const WheelsetPose& pose, double radius) const;
+    /// prepare()'s building, and the walk of a look-up once it is done.
+    AlignedWalk preparedWalk(const WheelsetContactGeometry& geometry, const WheelsetPose& pose, double radius) const;
     void fill(const Cell& c, double y, double yaw, WheelsetContact& out) const;
-    /// Throws unless the nodes lo..hi that a look-up read are built (or beyond the row's ends).
+    /// Whether the nodes lo..hi are built in `rows` or off them (beyond the rows' ends), and a
+    /// look-up's check of the nodes it read.
+    bool holds(const YawRows& rows, int lo, int hi) const;
     void requireBuilt(const YawRows& rows, int lo, int hi) const;
 
     /// Row building: the centre segment of a fresh row, one outer segment on a side, and the
@@ -185,18 +193,17 @@ private:
     void buildCentre(const WheelsetContactGeometry& geometry, std::size_t row) const;
     void buildSegment(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const;
     void buildNodes(const WheelsetContactGeometry& geometry, std::size_t row, int from, int to, int segment) const;
-    /// Builds a built row's side out to its k-th outer segment; whether it built any.
-    bool extend(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const;
-    /// The outer segment a lateral node lies in on a side (0: the centre segment), the number
-    /// of outer segments per side, and a segment's pool index.
+    /// Builds a built row's side out to its k-th outer segment.
+    void extend(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const;
+    /// The outer segment a lateral node lies in on a side (0: the centre segment), and the
+    /// index of a segment's pool.
     int segmentOf(int lateral, RowSide side) const;
-    int outerSegments() const;
-    static int poolOf(RowSide side, int k) { return k == 0 ? 0 : 2 * k - 1 + side; }
+    static int poolIndex(RowSide side, int k) { return k == 0 ? 0 : 2 * k - 1 + side; }
     /// The lateral nodes of a row that are built: lowest and highest.
     std::pair<int, int> builtSpan(std::size_t row) const;
 
     const Node& node(int lateral, int yaw) const { return rows_[yaw].nodes[lateral]; }
-    const SeparationNode* poolFor(int lateral, int yaw) const;
+    const SeparationNode* separationsOf(const Node& n, int yaw) const { return rows_[yaw].pools[n.pool].data(); }
 
     /// Within this of the centre every node must solve [m].
     static constexpr double kMinimumRange = 3e-3;
@@ -204,6 +211,7 @@ private:
     Options options_;
     double lateralStep_ = 0.0, separationStep_ = 0.0;
     double absentGap_ = 1e-3;  // the gap of a point where a node lacks it [m]
+    int outerSegments_ = 0;    // outer lateral segments of a row's longer side
     // Mutable: prepare() builds rows that a rebuild left for later, under their RowState's lock.
     mutable std::vector<Row> rows_;
     mutable std::vector<RowState> states_;
