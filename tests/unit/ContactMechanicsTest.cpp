@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "railwear/contact/EllipticIntegrals.h"
@@ -238,6 +239,8 @@ TEST(KikPiotrowski, ApproachesHertzForAnEllipticGeometry) {
         ContactPatch patch;
         ASSERT_TRUE(kp.solve(point, {-point.geometry.gap, 0.0}, 0.0, patch));
         const HertzSolution h = hertzFromApproach(1.0 / 0.92, 1.0 / 0.6, approach, m);
+        std::printf("approach %3.0f um: KP (constant eps) N/N_Hertz %.4f, area/area_Hertz %.4f\n", 1e6 * approach,
+                    patch.normalForce / h.normalForce, patch.area / (pi * h.a * h.b));
         EXPECT_NEAR(patch.approach, approach, 1e-3 * approach);
         EXPECT_NEAR(patch.normalForce, h.normalForce, 0.10 * h.normalForce) << approach;
         // With ε = 0.55 the KP patch of a circular Hertzian contact has 2ε = 1.10 times Hertz's

@@ -319,6 +319,25 @@ TEST(ContactTable, ARebuildLeavesTheRowsNoLookUpNeededForLater) {
     same(-3e-3, 0.015);
 }
 
+TEST(ContactTable, ACopyHandsBackOnlyWhatItsOwnLookUpsNeeded) {
+    // The wear evolutions rebuild a section's table, hand the needs of its copies back to it
+    // (noteNeedsOf) and copy it to them again. A copy that took over its source's needs would
+    // hand them back at every rebuild, and a row needed once would be rebuilt for ever.
+    Fixture& f = fixture();
+    const ContactTable::Options o{15e-3, 151, {0.0, 0.005, 0.010, 0.020}, 3e-3};
+    ContactTable source(f.geometry, o);
+    ContactTable copy = source;
+    copy.prepare(f.geometry, {0.0, 0.0, 0.0, 0.015}, 0.46);  // the 10 and 20 mrad rows
+    WheelsetContact c;
+    for (int rebuild = 0; rebuild < 3; ++rebuild) {
+        source.rebuild(f.geometry);
+        source.noteNeedsOf(copy);
+        copy = source;
+        if (rebuild == 1) EXPECT_TRUE(source.lookup(0.0, 0.015, c)) << "needed by the copy's look-up";
+    }
+    EXPECT_THROW(source.lookup(0.0, 0.015, c), Error);  // needed by no look-up since
+}
+
 TEST(ContactTable, RowsAreBuiltOutwardsAsFarAsLookUpsRead) {
     // A rebuild builds a row only as far out as look-ups read since the previous one (with
     // kReadMargin to spare); prepare() builds the rest segment by segment when a look-up needs

@@ -54,6 +54,12 @@ ContactTable& ContactTable::operator=(const ContactTable& other) {
     absentGap_ = other.absentGap_;
     outerSegments_ = other.outerSegments_;
     states_ = other.states_;
+    // What a copy needs is what its own look-ups need (noteNeedsOf() hands it back): taken
+    // over, the source's needs would come back to it from every copy at every rebuild.
+    for (RowState& state : states_) {
+        state.needed = false;
+        state.neededReach[kLow] = state.neededReach[kHigh] = 0;
+    }
     rows_.resize(other.rows_.size());
     for (std::size_t j = 0; j < rows_.size(); ++j) {
         if (!states_[j].built) continue;  // built when needed, from this table's geometry
@@ -134,9 +140,7 @@ void ContactTable::prepare(const WheelsetContactGeometry& geometry, const Wheels
 
 bool ContactTable::lookupAligned(const WheelsetContactGeometry& geometry, const WheelsetPose& pose, double radius,
                                  WheelsetContact& out) const {
-    const AlignedWalk walk = preparedWalk(geometry, pose, radius);
-    if (walk.cell) fill(*walk.cell, -options_.lateralRange + (walk.cell->i + walk.cell->w) * lateralStep_, pose.yaw, out);
-    return walk.cell.has_value();
+    return fillAligned(preparedWalk(geometry, pose, radius), pose.yaw, out);
 }
 
 ContactTable::AlignedWalk ContactTable::preparedWalk(const WheelsetContactGeometry& geometry, const WheelsetPose& pose,
@@ -152,8 +156,9 @@ ContactTable::AlignedWalk ContactTable::preparedWalk(const WheelsetContactGeomet
         state.built.store(true, std::memory_order_release);
     }
     // Out to a margin beyond the nodes the look-ups read: y's cell, and the aligned walk's
-    // nodes, which can be known only as far as the rows are built; so until nothing grows. The
-    // last walk is the look-up's: built further, the rows would give it the same nodes.
+    // nodes, which can be known only as far as the rows are built; so until the rows a walk
+    // saw hold what it read. That walk is the look-up's: built further, the rows would give it
+    // the same nodes.
     const int margin = static_cast<int>(std::ceil(kReadMargin / lateralStep_));
     // The segments holding nodes lo..hi with the margin, noted as needed for the next rebuild
     // and, unless `noteOnly`, built.
@@ -373,16 +378,15 @@ ContactTable::AlignedWalk ContactTable::walkAligned(const YawRows& rows, const W
     AlignedWalk walk{std::nullopt, at, at + 1};
     if (!start) return walk;
     const double target = pose.y + radius * pose.roll;
-    auto f = [&](int i) {
-        walk.lo = std::min(walk.lo, i);
-        walk.hi = std::max(walk.hi, i);
-        return -options_.lateralRange + i * lateralStep_ + radius * rowPose(rows, i, &WheelsetPose::roll) - target;
-    };
-    // Where the walk would go beyond the nodes it may read, it needs the next one: prepare()
-    // builds it, a look-up throws unless the row ends there.
+    // The nodes the walk reads, and those it would go on to beyond the rows' nodes: prepare()
+    // builds them, a look-up throws unless the rows end there.
     auto beyond = [&](int needed) {
         walk.lo = std::min(walk.lo, needed);
         walk.hi = std::max(walk.hi, needed);
+    };
+    auto f = [&](int i) {
+        beyond(i);
+        return -options_.lateralRange + i * lateralStep_ + radius * rowPose(rows, i, &WheelsetPose::roll) - target;
     };
     int i = start->i;
     double fLo = f(i), fHi = f(i + 1);
@@ -429,10 +433,12 @@ bool ContactTable::lookupAligned(const WheelsetPose& pose, double radius, Wheels
     const YawRows rows = yawRows(pose.yaw);
     const AlignedWalk walk = walkAligned(rows, pose, radius);
     requireBuilt(rows, walk.lo, walk.hi);
-    if (!walk.cell) return false;
-    const Cell& c = *walk.cell;
-    fill(c, -options_.lateralRange + (c.i + c.w) * lateralStep_, pose.yaw, out);
-    return true;
+    return fillAligned(walk, pose.yaw, out);
+}
+
+bool ContactTable::fillAligned(const AlignedWalk& walk, double yaw, WheelsetContact& out) const {
+    if (walk.cell) fill(*walk.cell, -options_.lateralRange + (walk.cell->i + walk.cell->w) * lateralStep_, yaw, out);
+    return walk.cell.has_value();
 }
 
 bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {

@@ -55,7 +55,8 @@ public:
     explicit ContactTable(const WheelsetContactGeometry& geometry)
         : ContactTable(geometry, Options{}) {}
 
-    ContactTable(const ContactTable&) = default;
+    /// A copy has the nodes built so far and needs nothing yet: its look-ups note their own needs.
+    ContactTable(const ContactTable& other) { *this = other; }
     ContactTable(ContactTable&&) noexcept = default;
     ContactTable& operator=(ContactTable&&) noexcept = default;
     /// Where this table's storage must grow for the copy, grows it with a quarter to spare: the
@@ -93,7 +94,8 @@ public:
     /// that a roll of `pose` away from the rigid one is left as a tilt. Returns false where y'
     /// is outside the table's range. @throws Error if it reads nodes that wait for prepare().
     bool lookupAligned(const WheelsetPose& pose, double radius, WheelsetContact& out) const;
-    /// prepare() and lookupAligned() in one: the same result, walking the nodes once.
+    /// prepare() and lookupAligned() in one: the same result, walking the nodes once. Several
+    /// threads may call it at once.
     bool lookupAligned(const WheelsetContactGeometry& geometry, const WheelsetPose& pose, double radius,
                        WheelsetContact& out) const;
 
@@ -183,6 +185,7 @@ private:
     /// prepare()'s building, and the walk of a look-up once it is done.
     AlignedWalk preparedWalk(const WheelsetContactGeometry& geometry, const WheelsetPose& pose, double radius) const;
     void fill(const Cell& c, double y, double yaw, WheelsetContact& out) const;
+    bool fillAligned(const AlignedWalk& walk, double yaw, WheelsetContact& out) const;
     /// Whether the nodes lo..hi are built in `rows` or off them (beyond the rows' ends), and a
     /// look-up's check of the nodes it read.
     bool holds(const YawRows& rows, int lo, int hi) const;
