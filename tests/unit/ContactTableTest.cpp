@@ -333,7 +333,9 @@ TEST(ContactTable, ACopyHandsBackOnlyWhatItsOwnLookUpsNeeded) {
         source.rebuild(f.geometry);
         source.noteNeedsOf(copy);
         copy = source;
-        if (rebuild == 1) EXPECT_TRUE(source.lookup(0.0, 0.015, c)) << "needed by the copy's look-up";
+        if (rebuild == 1) {
+            EXPECT_TRUE(source.lookup(0.0, 0.015, c)) << "needed by the copy's look-up";
+        }
     }
     EXPECT_THROW(source.lookup(0.0, 0.015, c), Error);  // needed by no look-up since
 }

@@ -232,6 +232,37 @@ TEST(WheelsetTrackContact, AWheelAtTheEndOfTheTableIsClimbing) {
     EXPECT_EQ(rebuilt.table().lateralMax(), contact.table().lateralMax());
 }
 
+TEST(WheelsetTrackContact, ATableBuiltAsLookUpsNeedItLooksUpAsOneBuiltWhole) {
+    // Out to both ends of the table (where a wheel climbs off its rail, at each yaw row its own
+    // distance out), at yaws between the rows and rolled off the rigid roll both ways: a table
+    // whose rows are built as the look-ups reach them finds what the table built whole finds,
+    // bit for bit, also where one of the two yaw rows read ends sooner than the other.
+    const auto track = cantedCurve();
+    const Profile wheel = makeS1002();
+    const WheelsetDimensions dims{1.360, 0.070, 0.46};
+    const WheelsetTrackContact whole(track, wheel, wheel, dims, ContactModel{});
+    WheelsetTrackContact growing(track, wheel, wheel, dims, ContactModel{});
+    growing.setWheelProfiles(wheel, wheel);  // a rebuild no look-up needed more of: the centres
+    int found = 0, off = 0;
+    for (double yaw : {0.0, 3e-3, 7e-3, 15e-3, -30e-3})
+        for (double roll : {-4e-3, 0.0, 4e-3})
+            for (double y = -31e-3; y <= 31e-3; y += 0.37e-3) {
+                const WheelsetPose pose{y, 0.0, roll, yaw};
+                WheelsetContact a, b;
+                const bool inA = growing.table().lookupAligned(growing.geometry(), pose, 0.46, a);
+                ASSERT_EQ(inA, whole.table().lookupAligned(pose, 0.46, b)) << "y " << y << " yaw " << yaw << " roll " << roll;
+                (inA ? found : off)++;
+                if (!inA) continue;
+                EXPECT_EQ(a.pose.y, b.pose.y);
+                EXPECT_EQ(a.pose.roll, b.pose.roll);
+                EXPECT_EQ(a.side(Side::Left).count, b.side(Side::Left).count);
+            }
+    EXPECT_GT(off, 20);  // the ends are reached
+    EXPECT_GT(found, 1000);
+    EXPECT_EQ(growing.table().lateralMin(), whole.table().lateralMin());
+    EXPECT_EQ(growing.table().lateralMax(), whole.table().lateralMax());
+}
+
 TEST(WheelsetTrackContact, SectionsLayingTheSameRailsShareOneTable) {
     // A tangent and a canted, widened curve on the same rails: a contact on the curve made from
     // the tangent's, and worn wheels taken over with their table, give the very look-ups of a

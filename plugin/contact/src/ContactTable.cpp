@@ -18,7 +18,7 @@ ContactTable::ContactTable(const WheelsetContactGeometry& geometry, Options opti
     if (options_.yawNodes.empty() || options_.yawNodes.front() != 0.0 ||
         !std::is_sorted(options_.yawNodes.begin(), options_.yawNodes.end()))
         throw Error("contact table yaw nodes must ascend from 0");
-    outerSegments_ = std::max(segmentOf(0, kLow), segmentOf(options_.lateralNodes - 1, kHigh));
+    segments_ = {segmentOf(0, kLow), segmentOf(options_.lateralNodes - 1, kHigh)};
     rebuild(geometry);
 }
 
@@ -52,7 +52,7 @@ ContactTable& ContactTable::operator=(const ContactTable& other) {
     lateralStep_ = other.lateralStep_;
     separationStep_ = other.separationStep_;
     absentGap_ = other.absentGap_;
-    outerSegments_ = other.outerSegments_;
+    segments_ = other.segments_;
     states_ = other.states_;
     // What a copy needs is what its own look-ups need (noteNeedsOf() hands it back): taken
     // over, the source's needs would come back to it from every copy at every rebuild.
@@ -81,13 +81,22 @@ int ContactTable::segmentOf(int lateral, RowSide side) const {
     return d <= kSegmentNodes ? 0 : (d - kSegmentNodes - 1) / kSegmentNodes + 1;
 }
 
-std::pair<int, int> ContactTable::builtSpan(std::size_t row) const {
+ContactTable::Span ContactTable::builtSpan(std::size_t row) const {
     const int ny = options_.lateralNodes, centre = ny / 2;
     const RowState& st = states_[row];
-    const int lo = centre - kSegmentNodes * (1 + st.reach[kLow].load(std::memory_order_acquire));
-    const int hi = centre + kSegmentNodes * (1 + st.reach[kHigh].load(std::memory_order_acquire));
-    return {std::max({0, lo, st.first.load(std::memory_order_relaxed)}),
-            std::min({ny - 1, hi, st.last.load(std::memory_order_relaxed)})};
+    // One load of each side's reach for both the limit and whether it is open: another thread
+    // may finish the side in between.
+    const int low = st.reach[kLow].load(std::memory_order_acquire);
+    const int high = st.reach[kHigh].load(std::memory_order_acquire);
+    return {std::max({0, centre - kSegmentNodes * (1 + low), st.first.load(std::memory_order_relaxed)}),
+            std::min({ny - 1, centre + kSegmentNodes * (1 + high), st.last.load(std::memory_order_relaxed)}),
+            {low < segments_[kLow], high < segments_[kHigh]}};
+}
+
+std::optional<int> ContactTable::nodeAt(double y) const {
+    const double u = (y + options_.lateralRange) / lateralStep_;
+    if (!(u >= 0.0 && u <= options_.lateralNodes - 1)) return std::nullopt;  // NaN too
+    return static_cast<int>(u);
 }
 
 void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
@@ -98,7 +107,11 @@ void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
     rows_.resize(n);
     states_.resize(n);
     for (std::size_t j = had; j < n; ++j)  // a new table: every row whole
-        for (auto& reach : states_[j].neededReach) reach = outerSegments_;
+        for (RowSide side : {kLow, kHigh}) states_[j].neededReach[side] = segments_[side];
+    // Within kMinimumRange of the centre every node must solve: a rebuild finds out.
+    const int centre = options_.lateralNodes / 2, minimum = static_cast<int>(std::ceil(kMinimumRange / lateralStep_));
+    const std::array<int, 2> least{segmentOf(std::max(0, centre - minimum), kLow),
+                                   segmentOf(std::min(options_.lateralNodes - 1, centre + minimum), kHigh)};
     struct Job {
         std::size_t row;
         std::array<int, 2> reach;
@@ -107,7 +120,8 @@ void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
     for (std::size_t j = 0; j < n; ++j) {
         RowState& st = states_[j];
         if (j < 2 || st.needed)  // a look-up at zero yaw reads rows 0 and 1
-            now.push_back({j, {st.neededReach[kLow].load(), st.neededReach[kHigh].load()}});
+            now.push_back({j, {std::max(least[kLow], st.neededReach[kLow].load()),
+                               std::max(least[kHigh], st.neededReach[kHigh].load())}});
         st.built = false;
         st.needed = false;
         st.neededReach[kLow] = st.neededReach[kHigh] = 0;
@@ -172,18 +186,21 @@ ContactTable::AlignedWalk ContactTable::preparedWalk(const WheelsetContactGeomet
         extend(geometry, r, kLow, low);
         extend(geometry, r, kHigh, high);
     };
-    const int at = static_cast<int>(std::floor((pose.y + options_.lateralRange) / lateralStep_));
-    cover(0, at, at + 1, false);  // the zero-yaw row's ends tell a climbing wheel (lateralMin, lateralMax)
+    const std::optional<int> at = nodeAt(pose.y);
+    if (!at) return {};  // off the table: no cell, no node to build
     for (;;) {
         const YawRows rows = yawRows(pose.yaw);
         const AlignedWalk walk = walkAligned(rows, pose, radius);
-        const int lo = std::min(at, walk.lo), hi = std::max(at + 1, walk.hi);
+        const int lo = std::min(*at, walk.lo), hi = std::max(*at + 1, walk.hi);
         // Done when the rows this walk saw held what it read (other threads may have built them
         // further since: nothing left to build then does not mean this walk had what it needed).
         const bool done = holds(rows, lo - margin, hi + margin);
         cover(j, lo, hi, done);
         if (j1 != j) cover(j1, lo, hi, done);
-        if (done) return walk;
+        if (!done) continue;
+        // The zero-yaw row's ends tell a climbing wheel at y or y' (lateralMin, lateralMax).
+        if (j != 0) cover(0, lo, hi, false);
+        return walk;
     }
 }
 
@@ -208,16 +225,15 @@ void ContactTable::buildCentre(const WheelsetContactGeometry& geometry, std::siz
     Row& row = rows_[j];
     RowState& state = states_[j];
     row.nodes.assign(ny, Node{});
-    row.pools.resize(2 * outerSegments_ + 1);
+    row.pools.resize(2 * std::max(segments_[kLow], segments_[kHigh]) + 1);
     for (auto& pool : row.pools) pool.clear();
     state.first = 0;
     state.last = ny - 1;
     buildNodes(geometry, j, centre, std::max(0, centre - kSegmentNodes), 0);
     buildNodes(geometry, j, centre + 1, std::min(ny - 1, centre + kSegmentNodes), 0);
-    // A side whose end is found is whole; a row within its centre segment has no other.
-    const int whole = outerSegments_;
-    state.reach[kLow].store(state.first > 0 || whole == 0 ? whole : 0, std::memory_order_release);
-    state.reach[kHigh].store(state.last < ny - 1 || whole == 0 ? whole : 0, std::memory_order_release);
+    // A side whose end is found is whole.
+    state.reach[kLow].store(state.first > 0 ? segments_[kLow] : 0, std::memory_order_release);
+    state.reach[kHigh].store(state.last < ny - 1 ? segments_[kHigh] : 0, std::memory_order_release);
 }
 
 void ContactTable::buildSegment(const WheelsetContactGeometry& geometry, std::size_t j, RowSide side, int k) const {
@@ -230,7 +246,7 @@ void ContactTable::buildSegment(const WheelsetContactGeometry& geometry, std::si
         buildNodes(geometry, j, centre + k * kSegmentNodes + 1,
                    std::min(ny - 1, centre + (k + 1) * kSegmentNodes), poolIndex(side, k));
     const bool ended = side == kLow ? state.first > 0 : state.last < ny - 1;
-    state.reach[side].store(ended ? outerSegments_ : k, std::memory_order_release);
+    state.reach[side].store(ended ? segments_[side] : k, std::memory_order_release);
 }
 
 void ContactTable::buildNodes(const WheelsetContactGeometry& geometry, std::size_t j, int from, int to,
@@ -245,9 +261,11 @@ void ContactTable::buildNodes(const WheelsetContactGeometry& geometry, std::size
     thread_local WheelsetContact contact;
     const int step = to >= from ? 1 : -1;
     for (int i = from; step > 0 ? i <= to : i >= to; i += step) {
-        if (i < centre ? i < state.first : i > state.last) return;  // beyond where a wheel left its rail
-        // Each node starts from the roll of the nodes inside it, extrapolated.
-        const int m = i <= centre ? centre - i : i;  // its place in a march from the centre outwards
+        if (i < state.first || i > state.last) continue;  // beyond where a wheel left its rail
+        // Each node starts from the roll of the nodes inside it, extrapolated: its place in the
+        // march, the low side from the centre down, then the high side up (the node above the
+        // centre extrapolates from the centre and the node below it).
+        const int m = i <= centre ? centre - i : i;
         const int inward = i <= centre ? 1 : -1;
         double guess = 0.0;
         if (m > 0) guess = row.nodes[i + inward].pose.roll;
@@ -261,7 +279,7 @@ void ContactTable::buildNodes(const WheelsetContactGeometry& geometry, std::size
             // beyond is a derailment). Near the centre the profiles cannot be in contact at all.
             if (std::abs(y) < kMinimumRange) throw;
             (i < centre ? state.first : state.last) = i < centre ? i + 1 : i - 1;
-            return;
+            continue;
         }
         geometry.evaluate(pose, contact, ws);
         Node& n = row.nodes[i];
@@ -336,14 +354,14 @@ ContactTable::YawRows ContactTable::yawRows(double yaw) const {
         r.v = (a * a - lo * lo) / (hi * hi - lo * lo);
         r.vOdd = (a - lo) / (hi - lo);
     }
-    // Lateral: inside the range both rows cover, as far as they are built.
-    const auto [lo, hi] = builtSpan(j);
-    const auto [lo1, hi1] = builtSpan(j1);
-    r.first = std::max(lo, lo1);
-    r.last = std::min(hi, hi1);
-    for (RowSide side : {kLow, kHigh})
-        r.open[side] = states_[j].reach[side].load(std::memory_order_relaxed) < outerSegments_ ||
-                       states_[j1].reach[side].load(std::memory_order_relaxed) < outerSegments_;
+    // Lateral: inside the range both rows cover, as far as they are built; open where a row
+    // that ends there ends only because it is not built further (a row that truly ends sooner
+    // closes the range, however far the other is built).
+    const Span a = builtSpan(j), b = builtSpan(j1);
+    r.first = std::max(a.lo, b.lo);
+    r.last = std::min(a.hi, b.hi);
+    r.open[kLow] = (a.lo == r.first && a.open[kLow]) || (b.lo == r.first && b.open[kLow]);
+    r.open[kHigh] = (a.hi == r.last && a.open[kHigh]) || (b.hi == r.last && b.open[kHigh]);
     return r;
 }
 
@@ -373,9 +391,10 @@ ContactTable::AlignedWalk ContactTable::walkAligned(const YawRows& rows, const W
     // and not in the next: the full sample's worn flange in R350 switched a wheel's load between
     // 25 and 650 kN across microseconds. The root lies beyond the table if F keeps its sign at
     // the end; a wheelset beyond the table itself is off it, whatever its roll.
+    const std::optional<int> at = nodeAt(pose.y);
+    if (!at) return {std::nullopt, 1, 0};  // off the table: it reads no node
+    AlignedWalk walk{std::nullopt, *at, *at + 1};
     const std::optional<Cell> start = cell(rows, pose.y);
-    const int at = static_cast<int>(std::floor((pose.y + options_.lateralRange) / lateralStep_));
-    AlignedWalk walk{std::nullopt, at, at + 1};
     if (!start) return walk;
     const double target = pose.y + radius * pose.roll;
     // The nodes the walk reads, and those it would go on to beyond the rows' nodes: prepare()
@@ -443,8 +462,9 @@ bool ContactTable::fillAligned(const AlignedWalk& walk, double yaw, WheelsetCont
 
 bool ContactTable::lookup(double y, double yaw, WheelsetContact& out) const {
     const YawRows rows = yawRows(yaw);
-    const int at = static_cast<int>(std::floor((y + options_.lateralRange) / lateralStep_));
-    requireBuilt(rows, at, at + 1);
+    const std::optional<int> at = nodeAt(y);
+    if (!at) return false;
+    requireBuilt(rows, *at, *at + 1);
     const std::optional<Cell> c = cell(rows, y);
     if (c) fill(*c, y, yaw, out);
     return c.has_value();

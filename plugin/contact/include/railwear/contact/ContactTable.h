@@ -72,8 +72,8 @@ public:
     void rebuild(const WheelsetContactGeometry& geometry);
 
     /// Builds what lookup(pose.y, pose.yaw) and lookupAligned(pose, radius) read where a
-    /// rebuild left it for later — the yaw rows, and their nodes out to kReadMargin beyond the
-    /// lateral positions read and the zero-yaw row's out to kReadMargin beyond pose.y, so that
+    /// rebuild left it for later — the yaw rows, and their nodes and the zero-yaw row's out to
+    /// kReadMargin beyond the lateral nodes read (at y and at the aligned y'), so that
     /// lateralMin() and lateralMax() are exact within that margin — from `geometry` (the one
     /// the table was last rebuilt from), and notes them as needed, so that the next rebuild
     /// recomputes them at once. Several threads may call it at once.
@@ -131,8 +131,8 @@ private:
         std::array<std::array<NodePoint, kMaxContactPoints>, 2> points;
     };
     /// One yaw row: its nodes and their separation functions, a pool per lateral segment
-    /// (segment 0 the centre one, then 2k − 1 and 2k the k-th on the left and the right), so
-    /// that building a segment moves no storage that look-ups read.
+    /// (segment 0 the centre one, then 2k − 1 and 2k the k-th towards node 0 and towards the
+    /// last node), so that building a segment moves no storage that look-ups read.
     struct Row {
         std::vector<Node> nodes;
         std::vector<std::vector<SeparationNode>> pools;
@@ -142,8 +142,8 @@ private:
     /// How far a row is built from the current profiles, and how far look-ups needed it since
     /// the last rebuild: its centre segment (built, needed) and the outer segments on each side
     /// (reach, neededReach), and the lateral nodes where a wheel left its rail (first, last:
-    /// the row's ends where found, the table's ends before). A side whose end is found is built
-    /// whole. Copies carry the state; each table has its own locks.
+    /// the row's ends where found, the table's ends before). A side whose end is found counts
+    /// as built whole. Copies carry what is built; each table has its own locks.
     struct RowState {
         std::atomic<bool> built{false}, needed{true};
         std::array<std::atomic<int>, 2> reach{}, neededReach{};
@@ -202,8 +202,15 @@ private:
     /// index of a segment's pool.
     int segmentOf(int lateral, RowSide side) const;
     static int poolIndex(RowSide side, int k) { return k == 0 ? 0 : 2 * k - 1 + side; }
-    /// The lateral nodes of a row that are built: lowest and highest.
-    std::pair<int, int> builtSpan(std::size_t row) const;
+    /// The lateral nodes of a row that are built, lowest and highest, and whether the row ends
+    /// there only because it is not built further.
+    struct Span {
+        int lo, hi;
+        std::array<bool, 2> open;
+    };
+    Span builtSpan(std::size_t row) const;
+    /// The lateral node below y, if y is within the table's range.
+    std::optional<int> nodeAt(double y) const;
 
     const Node& node(int lateral, int yaw) const { return rows_[yaw].nodes[lateral]; }
     const SeparationNode* separationsOf(const Node& n, int yaw) const { return rows_[yaw].pools[n.pool].data(); }
@@ -214,7 +221,7 @@ private:
     Options options_;
     double lateralStep_ = 0.0, separationStep_ = 0.0;
     double absentGap_ = 1e-3;  // the gap of a point where a node lacks it [m]
-    int outerSegments_ = 0;    // outer lateral segments of a row's longer side
+    std::array<int, 2> segments_{};  // outer lateral segments of a row's sides
     // Mutable: prepare() builds rows that a rebuild left for later, under their RowState's lock.
     mutable std::vector<Row> rows_;
     mutable std::vector<RowState> states_;
