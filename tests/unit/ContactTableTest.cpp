@@ -248,17 +248,25 @@ TEST(ContactTable, OutsideTheRangeIsReported) {
     EXPECT_TRUE(fixture().table.lookup(-15e-3, 0.0, c));
 }
 
-TEST(ContactTable, RebuildPicksUpAWornProfile) {
-    // Lower the left wheel's tread by 0.5 mm (a crude worn wheel): after a rebuild the table
-    // agrees with a table built from scratch for the worn wheelset.
-    Fixture& f = fixture();
+// The fixture's wheelset with its left tread lowered by `depth` (a crude worn wheel), mounted as
+// the new one.
+WheelsetContactGeometry leftTreadWorn(double depth) {
+    const Fixture& f = fixture();
     std::vector<Eigen::Vector2d> pts = f.wheel.points();
     for (auto& p : pts)
-        if (p.x() > -0.030) p.y() += 0.5e-3 * std::min(1.0, (p.x() + 0.030) / 0.01);
+        if (p.x() > -0.030) p.y() += depth * std::min(1.0, (p.x() + 0.030) / 0.01);
     Profile worn(ProfileKind::Wheel, pts, "worn");
     worn.setFlangeBack(-0.070);
     WheelsetContactGeometry g = f.geometry;
     g.setWheelProfile(Side::Left, worn);
+    return g;
+}
+
+TEST(ContactTable, RebuildPicksUpAWornProfile) {
+    // Lower the left wheel's tread by 0.5 mm (a crude worn wheel): after a rebuild the table
+    // agrees with a table built from scratch for the worn wheelset.
+    Fixture& f = fixture();
+    const WheelsetContactGeometry g = leftTreadWorn(0.5e-3);
     ContactTable t(f.geometry, f.table.options());
     t.rebuild(g);
     const ContactTable fresh(g, f.table.options());
@@ -281,13 +289,7 @@ TEST(ContactTable, ARebuildLeavesTheRowsNoLookUpNeededForLater) {
     // others wait for prepare(), then agree bit for bit with a table built at once, also when
     // several threads prepare the same row together.
     Fixture& f = fixture();
-    std::vector<Eigen::Vector2d> pts = f.wheel.points();
-    for (auto& p : pts)  // a worn tread, 0.2 mm deep
-        if (p.x() > -0.030) p.y() += 0.2e-3 * std::min(1.0, (p.x() + 0.030) / 0.01);
-    Profile worn(ProfileKind::Wheel, pts, "worn");
-    worn.setFlangeBack(-0.070);
-    WheelsetContactGeometry g = f.geometry;
-    g.setWheelProfile(Side::Left, worn);
+    const WheelsetContactGeometry g = leftTreadWorn(0.2e-3);
     const ContactTable::Options o{15e-3, 151, {0.0, 0.005, 0.010, 0.020}, 3e-3};
     const ContactTable fresh(g, o);
     ContactTable t(f.geometry, o);
@@ -346,13 +348,7 @@ TEST(ContactTable, RowsAreBuiltOutwardsAsFarAsLookUpsRead) {
     // it, from several threads at once, bit-equal to a table built whole. A look-up beyond what
     // is built throws (the table's ends: WheelsetTrackContact.AWheelAtTheEndOfTheTableIsClimbing).
     Fixture& f = fixture();
-    std::vector<Eigen::Vector2d> pts = f.wheel.points();
-    for (auto& p : pts)  // a worn tread, 0.2 mm deep
-        if (p.x() > -0.030) p.y() += 0.2e-3 * std::min(1.0, (p.x() + 0.030) / 0.01);
-    Profile worn(ProfileKind::Wheel, pts, "worn");
-    worn.setFlangeBack(-0.070);
-    WheelsetContactGeometry g = f.geometry;
-    g.setWheelProfile(Side::Left, worn);
+    const WheelsetContactGeometry g = leftTreadWorn(0.2e-3);
     const ContactTable::Options o{30e-3, 601, {0.0, 0.005, 0.010}, 3e-3};  // 0.1 mm, segments of 2 mm
     const ContactTable whole(g, o);
     ContactTable t(f.geometry, o);
