@@ -160,34 +160,14 @@ bool ContactTable::lookupAligned(const WheelsetContactGeometry& geometry, const 
 ContactTable::AlignedWalk ContactTable::preparedWalk(const WheelsetContactGeometry& geometry, const WheelsetPose& pose,
                                                      double radius) const {
     const auto [j, j1] = bracket(pose.yaw);
-    for (std::size_t r : {std::size_t(0), j, j1}) {
-        RowState& state = states_[r];
-        if (!state.needed.load(std::memory_order_relaxed)) state.needed.store(true, std::memory_order_relaxed);
-        if (state.built.load(std::memory_order_acquire)) continue;
-        const std::lock_guard<std::mutex> hold(state.lock);
-        if (state.built.load(std::memory_order_relaxed)) continue;  // another thread built it meanwhile
-        buildCentre(geometry, r);
-        state.built.store(true, std::memory_order_release);
-    }
+    for (std::size_t r : {std::size_t(0), j, j1}) buildCentreOnce(geometry, r);
     // Out to a margin beyond the nodes the look-ups read: y's cell, and the aligned walk's
     // nodes, which can be known only as far as the rows are built; so until the rows a walk
     // saw hold what it read. That walk is the look-up's: built further, the rows would give it
     // the same nodes.
-    const int margin = static_cast<int>(std::ceil(kReadMargin / lateralStep_));
-    // The segments holding nodes lo..hi with the margin, noted as needed for the next rebuild
-    // and, unless `noteOnly`, built.
-    auto cover = [&](std::size_t r, int lo, int hi, bool noteOnly) {
-        const int ny = options_.lateralNodes;
-        const int low = segmentOf(std::max(lo - margin, 0), kLow);
-        const int high = segmentOf(std::min(hi + margin, ny - 1), kHigh);
-        raise(states_[r].neededReach[kLow], low);
-        raise(states_[r].neededReach[kHigh], high);
-        if (noteOnly) return;
-        extend(geometry, r, kLow, low);
-        extend(geometry, r, kHigh, high);
-    };
     const std::optional<int> at = nodeAt(pose.y);
     if (!at) return {};  // off the table: no cell, no node to build
+    const int margin = readMargin();
     for (;;) {
         const YawRows rows = yawRows(pose.yaw);
         const AlignedWalk walk = walkAligned(rows, pose, radius);
@@ -195,13 +175,36 @@ ContactTable::AlignedWalk ContactTable::preparedWalk(const WheelsetContactGeomet
         // Done when the rows this walk saw held what it read (other threads may have built them
         // further since: nothing left to build then does not mean this walk had what it needed).
         const bool done = holds(rows, lo - margin, hi + margin);
-        cover(j, lo, hi, done);
-        if (j1 != j) cover(j1, lo, hi, done);
+        cover(geometry, j, lo, hi, !done);
+        if (j1 != j) cover(geometry, j1, lo, hi, !done);
         if (!done) continue;
         // The zero-yaw row's ends tell a climbing wheel at y or y' (lateralMin, lateralMax).
-        if (j != 0) cover(0, lo, hi, false);
+        if (j != 0) cover(geometry, 0, lo, hi, true);
         return walk;
     }
+}
+
+int ContactTable::readMargin() const { return static_cast<int>(std::ceil(kReadMargin / lateralStep_)); }
+
+void ContactTable::buildCentreOnce(const WheelsetContactGeometry& geometry, std::size_t row) const {
+    RowState& state = states_[row];
+    if (!state.needed.load(std::memory_order_relaxed)) state.needed.store(true, std::memory_order_relaxed);
+    if (state.built.load(std::memory_order_acquire)) return;
+    const std::lock_guard<std::mutex> hold(state.lock);
+    if (state.built.load(std::memory_order_relaxed)) return;  // another thread built it meanwhile
+    buildCentre(geometry, row);
+    state.built.store(true, std::memory_order_release);
+}
+
+void ContactTable::cover(const WheelsetContactGeometry& geometry, std::size_t row, int lo, int hi, bool build) const {
+    const int margin = readMargin(), ny = options_.lateralNodes;
+    const int low = segmentOf(std::max(lo - margin, 0), kLow);
+    const int high = segmentOf(std::min(hi + margin, ny - 1), kHigh);
+    raise(states_[row].neededReach[kLow], low);
+    raise(states_[row].neededReach[kHigh], high);
+    if (!build) return;
+    extend(geometry, row, kLow, low);
+    extend(geometry, row, kHigh, high);
 }
 
 void ContactTable::extend(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const {

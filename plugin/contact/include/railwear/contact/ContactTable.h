@@ -196,6 +196,12 @@ private:
     void buildCentre(const WheelsetContactGeometry& geometry, std::size_t row) const;
     void buildSegment(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const;
     void buildNodes(const WheelsetContactGeometry& geometry, std::size_t row, int from, int to, int segment) const;
+    /// A row's centre segment unless built, the row noted as needed.
+    void buildCentreOnce(const WheelsetContactGeometry& geometry, std::size_t row) const;
+    /// Notes as needed the segments of a built row that hold nodes lo..hi with readMargin()
+    /// nodes to spare, and, if `build`, builds them.
+    void cover(const WheelsetContactGeometry& geometry, std::size_t row, int lo, int hi, bool build) const;
+    int readMargin() const;  // kReadMargin in lateral nodes
     /// Builds a built row's side out to its k-th outer segment.
     void extend(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const;
     /// The outer segment a lateral node lies in on a side (0: the centre segment), and the
