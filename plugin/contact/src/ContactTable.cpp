@@ -110,8 +110,7 @@ void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
         for (RowSide side : {kLow, kHigh}) states_[j].neededReach[side] = segments_[side];
     // Within kMinimumRange of the centre every node must solve: a rebuild finds out.
     const int centre = options_.lateralNodes / 2, minimum = static_cast<int>(std::ceil(kMinimumRange / lateralStep_));
-    const std::array<int, 2> least{segmentOf(std::max(0, centre - minimum), kLow),
-                                   segmentOf(std::min(options_.lateralNodes - 1, centre + minimum), kHigh)};
+    const std::array<int, 2> least = segmentsHolding(centre - minimum, centre + minimum);
     struct Job {
         std::size_t row;
         std::array<int, 2> reach;
@@ -197,14 +196,16 @@ void ContactTable::buildCentreOnce(const WheelsetContactGeometry& geometry, std:
 }
 
 void ContactTable::cover(const WheelsetContactGeometry& geometry, std::size_t row, int lo, int hi, bool build) const {
-    const int margin = readMargin(), ny = options_.lateralNodes;
-    const int low = segmentOf(std::max(lo - margin, 0), kLow);
-    const int high = segmentOf(std::min(hi + margin, ny - 1), kHigh);
-    raise(states_[row].neededReach[kLow], low);
-    raise(states_[row].neededReach[kHigh], high);
-    if (!build) return;
-    extend(geometry, row, kLow, low);
-    extend(geometry, row, kHigh, high);
+    const int margin = readMargin();
+    const std::array<int, 2> reach = segmentsHolding(lo - margin, hi + margin);
+    for (RowSide side : {kLow, kHigh}) {
+        raise(states_[row].neededReach[side], reach[side]);
+        if (build) extend(geometry, row, side, reach[side]);
+    }
+}
+
+std::array<int, 2> ContactTable::segmentsHolding(int lo, int hi) const {
+    return {segmentOf(std::max(lo, 0), kLow), segmentOf(std::min(hi, options_.lateralNodes - 1), kHigh)};
 }
 
 void ContactTable::extend(const WheelsetContactGeometry& geometry, std::size_t row, RowSide side, int k) const {

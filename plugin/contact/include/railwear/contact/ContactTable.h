@@ -207,6 +207,8 @@ private:
     /// The outer segment a lateral node lies in on a side (0: the centre segment), and the
     /// index of a segment's pool.
     int segmentOf(int lateral, RowSide side) const;
+    /// On each side, the outer segment out to which a row holds the nodes lo..hi.
+    std::array<int, 2> segmentsHolding(int lo, int hi) const;
     static int poolIndex(RowSide side, int k) { return k == 0 ? 0 : 2 * k - 1 + side; }
     /// The lateral nodes of a row that are built, lowest and highest, and whether the row ends
     /// there only because it is not built further.
