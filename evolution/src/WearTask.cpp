@@ -99,6 +99,16 @@ void WearTask::restore(const std::string& text) {
     read(in, s.updQ());
     read(in, s.updU());
     read(in, s.updZ());
+    restartFrom(s);
+}
+
+void WearTask::goOnWithNewTables() {
+    SimTK::State s = integrator_->getState();
+    s.invalidateAll(SimTK::Stage::Position);  // its contact results came from the old tables
+    restartFrom(s);
+}
+
+void WearTask::restartFrom(const SimTK::State& s) {
     clearWear();
     try {
         stepper_->initialize(s);

@@ -67,8 +67,16 @@ public:
     /// restored takes the same steps as the task the state came from would, were it rebuilt).
     /// @throws Error if it does not fit
     void restore(const std::string& text);
+    /// Goes on from where it stands after the shared contact tables changed, with fresh
+    /// histograms: the state's contact results are computed afresh and the integrator restarts
+    /// from it. Cheaper than a task rebuilt and restored, but not the same bits (the System keeps
+    /// its guesses), so where a continued run would start, restore instead.
+    /// @throws Error if the state does not fit the new tables
+    void goOnWithNewTables();
 
 private:
+    void restartFrom(const SimTK::State& s);
+
     RailSystem system_;
     std::unique_ptr<Vehicle> vehicle_;
     std::vector<std::unique_ptr<WearRecorder>> recorders_;

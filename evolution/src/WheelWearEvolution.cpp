@@ -523,9 +523,10 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
             const bool last = global == total;
             const auto stop = e.finished(p);
             const bool saving = global % project.saveEvery == 0 || last || stop;
-            // The runs go on rebuilt from their states on new tables, and where a state is saved:
-            // a run continued from it then takes the very same steps.
-            if (k + 1 < project.wear.steps && (rebuilt || saving)) e.restartTasks();
+            // Where a state is saved the runs go on rebuilt from it, so that a run continued from
+            // it takes the very same steps; on new tables elsewhere they go on in their Systems.
+            if (k + 1 < project.wear.steps && saving) e.restartTasks();
+            else if (k + 1 < project.wear.steps && rebuilt) e.forEachTask([&](std::size_t n) { e.tasks[n]->goOnWithNewTables(); });
             else e.forEachTask([&](std::size_t n) { e.tasks[n]->clearWear(); });  // the next step's wear afresh
             const auto t2 = std::chrono::steady_clock::now();
             char b[320];

@@ -263,6 +263,14 @@ TEST(WheelWearEvolution, TablesFollowTheProfilesByTheToleranceAndContinueStillAg
     EXPECT_EQ(read(scratch() / "tolerance/control-parameters.csv"), read(scratch() / "tolerance-c/control-parameters.csv"));
     EXPECT_EQ(read(scratch() / "tolerance/profiles/step-000006/ws1-left.prf"),
               read(scratch() / "tolerance-c/profiles/step-000006/ws1-left.prf"));
+
+    // Saved every third step, the runs go on in their Systems through the new tables of steps 2
+    // and 4 (and start afresh at the save of step 3): stopped there and continued, the same.
+    EXPECT_EQ(run(writeProject("unrebuilt-stop", text(0.010, 3, finish)), "unrebuilt-c", 1).steps, 3);
+    EXPECT_EQ(run(writeProject("unrebuilt", text(0.010, 3, "")), "unrebuilt-c", 2, true).steps, 6);
+    EXPECT_EQ(read(scratch() / "unrebuilt/control-parameters.csv"), read(scratch() / "unrebuilt-c/control-parameters.csv"));
+    EXPECT_EQ(read(scratch() / "unrebuilt/profiles/step-000006/ws1-left.prf"),
+              read(scratch() / "unrebuilt-c/profiles/step-000006/ws1-left.prf"));
 }
 
 TEST(WheelWearEvolution, RcfDataSetsRecordPressureAndTractionPerRevolution) {
