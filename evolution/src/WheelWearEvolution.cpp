@@ -125,6 +125,9 @@ struct Evolution {
         return out;
     }
 
+    static bool sameProfile(const Profile& a, const Profile& b) {
+        return a.points() == b.points() && a.flangeBack() == b.flangeBack();
+    }
     static bool sameWheels(const std::vector<Profile>& profiles, int a, int b) {
         return profiles[2 * a].points() == profiles[2 * b].points() && profiles[2 * a + 1].points() == profiles[2 * b + 1].points();
     }
@@ -284,8 +287,7 @@ struct Evolution {
         // Wheels that the symmetries made alike wear alike: the update is the same function of
         // the same profile, histogram and radius.
         const auto like = firstAlike(current.size(), [&](std::size_t m, std::size_t n) {
-            return current[m].points() == current[n].points() && current[m].flangeBack() == current[n].flangeBack() &&
-                   h[m].volumes() == h[n].volumes() && radiusAtZero[m] == radiusAtZero[n];
+            return sameProfile(current[m], current[n]) && h[m].volumes() == h[n].volumes() && radiusAtZero[m] == radiusAtZero[n];
         });
         std::vector<WornProfile> worn;
         for (std::size_t w = 0; w < current.size(); ++w)
@@ -317,9 +319,14 @@ struct Evolution {
         return {deepest, true};
     }
 
+    // Wheels that the symmetries made alike have the same parameters: computed once.
     std::vector<WheelControlParameters> parameters() const {
-        std::vector<WheelControlParameters> out;
-        for (std::size_t w = 0; w < current.size(); ++w) out.push_back(wheelControlParameters(current[w], &reference[w]));
+        const auto like = firstAlike(current.size(), [&](std::size_t m, std::size_t n) {
+            return sameProfile(current[m], current[n]) && sameProfile(reference[m], reference[n]);
+        });
+        std::vector<WheelControlParameters> out(current.size());
+        for (std::size_t w = 0; w < current.size(); ++w)
+            out[w] = like[w] < w ? out[like[w]] : wheelControlParameters(current[w], &reference[w]);
         return out;
     }
 
@@ -531,8 +538,8 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
             const auto t2 = std::chrono::steady_clock::now();
             char b[320];
             std::snprintf(b, sizeof b,
-                          "step %d (iteration %d, wear step %d): largest depth %.4f mm; runs %.2f s (slowest: %s), "
-                          "update %.2f s%s\n",
+                          "step %d (iteration %d, wear step %d): largest depth %.4f mm; runs %.3f s (slowest: %s), "
+                          "update %.4f s%s\n",
                           global, it + 1, k + 1, 1e3 * depth, seconds(t1 - t0), slowest.c_str(),
                           seconds(t2 - t1), rebuilt ? " (tables)" : "");
             e.log += b;
