@@ -33,7 +33,7 @@ using detail::iterationName;
 using detail::kRailParametersFile;
 using detail::kRailParametersHeader;
 
-constexpr double kSampleInterval = 1e-3;  // wear sampling [s]
+constexpr double kSampleInterval = 1e-3;  // rail RCF sampling [s]
 constexpr const char* kStateFile = "state.rwstate";
 
 // "experiment-NNN" (1-based), the experiment's files.
@@ -142,7 +142,7 @@ struct Evolution {
     std::array<WearHistogram, 2> runIteration(int it) {
         const RailWearOutputs& o = project.outputs;
         WearTask::Records records;
-        if (saves(it)) records.rails = o.rcfRails, records.railSections = o.rcfSections;
+        if (saves(it)) records.rails = o.rcfRails, records.railSections = o.rcfSections, records.railInterval = kSampleInterval;
         if (savesVariables(it)) records.historyInterval = o.variablesInterval;
         const auto tables = contactTables();
         std::vector<std::vector<WearHistogram>> booked(experiments.size());
@@ -152,7 +152,7 @@ struct Evolution {
             auto contact = std::make_shared<WheelsetTrackContact>(x.track, *tables[n]);
             const double half = halfWheelsetSpread(x.vehicle);
             WearTask task(x.name, x.vehicle, x.track, project.contact, {contact, contact, contact, contact}, nullptr,
-                          model.get(), x.speed, half + 5.0, kSampleInterval, project.wear.interval,
+                          model.get(), x.speed, half + 5.0, project.wear.interval,
                           WearSection{project.wear.sectionBegin, project.wear.sectionEnd}, records);
             task.advanceTo(project.wear.sectionEnd + half + 0.5);  // the last wheelset past S_e
             std::vector<WearHistogram> h{WearHistogram(current[0].length(), project.wear.interval),

@@ -29,14 +29,11 @@ void read(std::istringstream& in, SimTK::Vector& v) {
 WearTask::WearTask(std::string name, const VehicleDescription& vehicle, std::shared_ptr<const Track> track,
                    const ContactModel& contact, std::vector<std::shared_ptr<WheelsetTrackContact>> contacts,
                    const WearModel* wheelModel, const WearModel* railModel, double speed, double start,
-                   double interval, double width,
-                   WearSection section, const Records& records)
+                   double width, WearSection section, const Records& records)
     : name_(std::move(name)), speed_(speed), start_(start) {
     vehicle_ = std::make_unique<Vehicle>(system_, vehicle, std::move(track), contact, start, speed, std::move(contacts));
-    for (const VehicleWheelset& w : vehicle_->wheelsets()) {
+    for (const VehicleWheelset& w : vehicle_->wheelsets())
         recorders_.push_back(std::make_unique<WearRecorder>(w.force, wheelModel, railModel, width, section));
-        system_.system.addEventReporter(new ContactReporter(w.force, *recorders_.back(), interval));
-    }
     for (const auto& [k, sides] : records.wheels) {
         rcf_.emplace_back(k, RcfRecorder::wheels(sides, section));
         system_.system.addEventReporter(
@@ -45,7 +42,7 @@ WearTask::WearTask(std::string name, const VehicleDescription& vehicle, std::sha
     if (records.rails[0] || records.rails[1])
         for (std::size_t k = 0; k < vehicle_->wheelsets().size(); ++k) {
             rcf_.emplace_back(k, RcfRecorder::rails(records.rails, section, records.railSections, static_cast<int>(k)));
-            system_.system.addEventReporter(new ContactReporter(vehicle_->wheelsets()[k].force, *rcf_.back().second, interval));
+            system_.system.addEventReporter(new ContactReporter(vehicle_->wheelsets()[k].force, *rcf_.back().second, records.railInterval));
         }
     if (records.historyInterval > 0.0) {
         history_ = std::make_unique<TimeHistory>(*vehicle_);
@@ -54,7 +51,12 @@ WearTask::WearTask(std::string name, const VehicleDescription& vehicle, std::sha
     system_.system.realizeTopology();
     integrator_ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system_.system);
     integrator_->setAccuracy(kAccuracy);
+    // Wear is booked after every integrator step (bookWear): each step returns, and none ends
+    // beyond the time asked for, so the booked steps tile the run.
+    integrator_->setReturnEveryInternalStep(true);
+    integrator_->setAllowInterpolation(false);
     stepper_ = std::make_unique<SimTK::TimeStepper>(system_.system, *integrator_);
+    stepper_->setReportAllSignificantStates(true);
     stepper_->initialize(vehicle_->initialState());
 }
 
@@ -64,7 +66,11 @@ void WearTask::advanceTo(double station) {
     if (t <= integrator_->getTime()) return;
     const Effort before{integrator_->getNumStepsTaken(), integrator_->getNumRealizations()};
     try {
-        stepper_->stepTo(t);
+        while (integrator_->getTime() < t) {
+            const double t0 = integrator_->getTime();
+            stepper_->stepTo(t);
+            bookWear(integrator_->getTime() - t0);
+        }
         effort_ = {integrator_->getNumStepsTaken() - before.steps, integrator_->getNumRealizations() - before.evaluations};
     } catch (const std::exception& e) {
         const double at = integrator_->getTime();
@@ -73,6 +79,19 @@ void WearTask::advanceTo(double station) {
         // Where a wheel climbs its rail the step size shrinks to nothing: say so plainly.
         const auto derailed = vehicle_->derailment(integrator_->getState());
         throw Error(name_ + where + (derailed ? *derailed : e.what()));
+    }
+}
+
+// The wear rate at the end of a step stands for the whole step: a Riemann sum over the
+// integrator's own steps (about 1 ms). Sampling at fixed times instead had Simbody interpolate,
+// copy and realize a state for every sample: a quarter of a run.
+void WearTask::bookWear(double step) {
+    if (!(step > 0.0)) return;
+    const SimTK::State& s = integrator_->getState();
+    for (std::size_t k = 0; k < recorders_.size(); ++k) {
+        const WheelRailForce& force = vehicle_->wheelsets()[k].force;
+        force.calcPatches(s, patches_);
+        recorders_[k]->observe(s, force, patches_, step);
     }
 }
 

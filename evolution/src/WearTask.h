@@ -26,19 +26,19 @@ public:
         /// sections of the wear section.
         std::array<bool, 2> rails{};
         int railSections = 0;
+        double railInterval = 0.0;  ///< how often the rail data sets sample [s]
         /// Time histories (the list of variables) every `historyInterval` [s]; 0: none.
         double historyInterval = 0.0;
     };
 
     /// The vehicle starts at station `start` (car body) on `track` with the shared `contacts`;
-    /// wear is sampled every `interval` [s] into histograms of bins `width` [m] wide, of the
+    /// wear is booked after every integrator step into histograms of bins `width` [m] wide, of the
     /// wheels with `wheelModel`, of the rails with `railModel` (null: not booked).
     /// `name` (configuration and speed) names the run in errors.
     WearTask(std::string name, const VehicleDescription& vehicle, std::shared_ptr<const Track> track,
              const ContactModel& contact, std::vector<std::shared_ptr<WheelsetTrackContact>> contacts,
              const WearModel* wheelModel, const WearModel* railModel, double speed, double start,
-             double interval, double width,
-             WearSection section, const Records& records);
+             double width, WearSection section, const Records& records);
 
     /// Integrates until the car body reaches station s (at the constant speed).
     void advanceTo(double station);
@@ -76,6 +76,7 @@ public:
 
 private:
     void restartFrom(const SimTK::State& s);
+    void bookWear(double step);
 
     RailSystem system_;
     std::unique_ptr<Vehicle> vehicle_;
@@ -84,6 +85,7 @@ private:
     std::unique_ptr<TimeHistory> history_;
     std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator_;
     std::unique_ptr<SimTK::TimeStepper> stepper_;
+    PatchSet patches_;  // bookWear's scratch
     std::string name_;
     double speed_, start_;
     Effort effort_;

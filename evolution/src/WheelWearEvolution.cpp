@@ -45,7 +45,6 @@ using detail::stepName;
 using detail::WearTask;
 using detail::wheelName;
 
-constexpr double kSampleInterval = 1e-3;  // wear sampling [s]
 constexpr const char* kStateFile = "state.rwstate";
 
 double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
@@ -200,7 +199,7 @@ struct Evolution {
         for (const RcfWheels& w : project.rcf) records.wheels.emplace_back(w.wheelset - 1, w.sides);
         records.wheelInterval = 2.0 * M_PI * vehicle.wheelset.radius / (c.speeds[j].speed * project.recordsPerRevolution);
         return std::make_unique<WearTask>(name, vehicles[i], tracks[i], project.contact, contacts[i], model.get(),
-                                          nullptr, c.speeds[j].speed, halfLength[i] + 5.0, kSampleInterval, project.wear.interval,
+                                          nullptr, c.speeds[j].speed, halfLength[i] + 5.0, project.wear.interval,
                                           WearSection{c.wearStart, c.length}, records);
     }
 
