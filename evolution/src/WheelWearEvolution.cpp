@@ -203,8 +203,8 @@ struct Evolution {
                                           WearSection{c.wearStart, c.length}, records);
     }
 
-    // Every task goes on from the state it reached, rebuilt afresh on the new profiles: a run
-    // continued from the state file then takes the very same steps as one that went on (a
+    // Every task goes on from the state it reached, rebuilt afresh (where a state is saved): a
+    // run continued from the state file then takes the very same steps as one that went on (a
     // System keeps guesses and an integrator its step-size history).
     void restartTasks() {
         boundary.resize(tasks.size());
