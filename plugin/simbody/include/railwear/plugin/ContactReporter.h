@@ -19,8 +19,11 @@ public:
                          const PatchSet& patches, double interval) = 0;
 };
 
-/// A Simbody event reporter calling an observer every `interval` seconds of simulated time
-/// (the integrator stops exactly there). Add it to the System before realizeTopology().
+/// A Simbody event reporter calling an observer every `interval` seconds of simulated time.
+/// Unless the integrator's interpolation is off, the state is one Simbody interpolates, copies
+/// and realizes for the report (its cost can exceed a step's: where a sample per step will do,
+/// observe the integrator's own steps instead, as the wear evolutions do). Add it to the System
+/// before realizeTopology().
 class ContactReporter : public SimTK::PeriodicEventReporter {
 public:
     /// The force and the observer must outlive the System.
