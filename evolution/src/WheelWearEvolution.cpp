@@ -128,7 +128,7 @@ struct Evolution {
         return a.points() == b.points() && a.flangeBack() == b.flangeBack();
     }
     static bool sameWheels(const std::vector<Profile>& profiles, int a, int b) {
-        return profiles[2 * a].points() == profiles[2 * b].points() && profiles[2 * a + 1].points() == profiles[2 * b + 1].points();
+        return sameProfile(profiles[2 * a], profiles[2 * b]) && sameProfile(profiles[2 * a + 1], profiles[2 * b + 1]);
     }
 
     void buildContacts() {
@@ -531,8 +531,9 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
             const bool saving = global % project.saveEvery == 0 || last || stop;
             // Where a state is saved the runs go on rebuilt from it, so that a run continued from
             // it takes the very same steps; on new tables elsewhere they go on in their Systems.
-            if (k + 1 < project.wear.steps && saving) e.restartTasks();
-            else if (k + 1 < project.wear.steps && rebuilt) e.forEachTask([&](std::size_t n) { e.tasks[n]->goOnWithNewTables(); });
+            const bool goesOn = k + 1 < project.wear.steps;
+            if (goesOn && saving) e.restartTasks();
+            else if (goesOn && rebuilt) e.forEachTask([&](std::size_t n) { e.tasks[n]->goOnWithNewTables(); });
             else e.forEachTask([&](std::size_t n) { e.tasks[n]->clearWear(); });  // the next step's wear afresh
             const auto t2 = std::chrono::steady_clock::now();
             char b[320];
