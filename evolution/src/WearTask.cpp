@@ -90,6 +90,7 @@ void WearTask::bookWear(double step) {
     const SimTK::State& s = integrator_->getState();
     for (std::size_t k = 0; k < recorders_.size(); ++k) {
         const WheelRailForce& force = vehicle_->wheelsets()[k].force;
+        if (!recorders_[k]->books(s, force)) continue;  // before the wear section: no patches to solve
         force.calcPatches(s, patches_);
         recorders_[k]->observe(s, force, patches_, step);
     }

@@ -31,8 +31,7 @@ void WearRecorder::reset(const WheelRailForce& force) {
 
 void WearRecorder::observe(const SimTK::State& state, const WheelRailForce& force,
                            const PatchSet& patches, double interval) {
-    const double s = force.getGeometry(state).placement.s;
-    if (s < section_.begin || s > section_.end) return;
+    if (!books(state, force)) return;
     for (int i = 0; i < patches.count; ++i) {
         const ContactPatch& p = patches.patches[i];
         const int k = static_cast<int>(p.side);
@@ -40,6 +39,11 @@ void WearRecorder::observe(const SimTK::State& state, const WheelRailForce& forc
         if (railModel_) rails_[k].add(p, *railModel_, interval, WornSurface::Rail);
     }
     distance_ += force.getWheelset().getBodyOriginVelocity(state).norm() * interval;
+}
+
+bool WearRecorder::books(const SimTK::State& state, const WheelRailForce& force) const {
+    const double s = force.getGeometry(state).placement.s;
+    return s >= section_.begin && s <= section_.end;
 }
 
 }  // namespace railwear

@@ -3,7 +3,7 @@
 /// Wear accumulation in a running simulation: a ContactObserver that books the wear of every
 /// sampled contact element into one histogram per wheel and per rail (WearHistogram.h), with
 /// the wear model chosen for wheels and for rails, while the wheelset's station lies within the
-/// wear section [begin, end]. Each sample stands for its reporting interval.
+/// wear section [begin, end]. Each sample stands for the interval it is given.
 
 #include <array>
 #include <memory>
@@ -28,6 +28,9 @@ public:
 
     void observe(const SimTK::State& state, const WheelRailForce& force, const PatchSet& patches,
                  double interval) override;
+    /// Whether a sample at `state` is booked (the wheelset inside the wear section): where not,
+    /// a caller need not solve the patches. Stage::Position needed.
+    bool books(const SimTK::State& state, const WheelRailForce& force) const;
 
     const WearHistogram& wheel(Side side) const { return wheels_[static_cast<int>(side)]; }
     const WearHistogram& rail(Side side) const { return rails_[static_cast<int>(side)]; }
