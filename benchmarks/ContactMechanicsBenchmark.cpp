@@ -1,5 +1,7 @@
 // Contact mechanics speed: one tread patch of 20 strips × 20 elements (Kik-Piotrowski normal
-// problem + FASTSIM), and the whole wheelset (contact-table lookup, both wheels, all patches).
+// problem + FASTSIM), and the whole wheelset (contact-table lookup, both wheels, all patches);
+// `elements` 0 solves for the forces only (a force evaluation), 1 also for the element
+// distributions (wear, RCF records).
 
 #include <benchmark/benchmark.h>
 
@@ -25,6 +27,10 @@ struct Setup {
 Setup& setup() {
     static Setup s;
     return s;
+}
+
+PatchDetail detail(const benchmark::State& state) {
+    return state.range(0) != 0 ? PatchDetail::Elements : PatchDetail::Forces;
 }
 
 // A loaded wheelset pose on its rigid-contact state: pressed 60 µm into the rails.
@@ -53,13 +59,13 @@ void KikPiotrowskiAndFastsimOnePatch(benchmark::State& state) {
     ContactPatch patch;
     for (auto _ : state) {
         kp.solve(point, overlap, 0.0, patch);
-        fastsim.solve(patch, {-8e-4, 4.8e-3, -0.03}, 0.3, 20.0);
+        fastsim.solve(patch, {-8e-4, 4.8e-3, -0.03}, 0.3, 20.0, detail(state));
         benchmark::DoNotOptimize(patch.forceX);
     }
     state.counters["strips"] = patch.strips;
     state.counters["elements"] = patch.strips * patch.elementsPerStrip;
 }
-BENCHMARK(KikPiotrowskiAndFastsimOnePatch);
+BENCHMARK(KikPiotrowskiAndFastsimOnePatch)->Arg(0)->Arg(1)->ArgName("elements");
 
 void FastsimOnly(benchmark::State& state) {
     Setup& s = setup();
@@ -71,17 +77,18 @@ void FastsimOnly(benchmark::State& state) {
     ContactPatch patch;
     kp.solve(rigid.side(Side::Left).points[k], penetration(rigid, Side::Left, k, loaded(rigid)), 0.0, patch);
     for (auto _ : state) {
-        fastsim.solve(patch, {-8e-4, 4.8e-3, -0.03}, 0.3, 20.0);
+        fastsim.solve(patch, {-8e-4, 4.8e-3, -0.03}, 0.3, 20.0, detail(state));
         benchmark::DoNotOptimize(patch.forceX);
     }
 }
-BENCHMARK(FastsimOnly);
+BENCHMARK(FastsimOnly)->Arg(0)->Arg(1)->ArgName("elements");
 
 void WheelsetLookupAndBothWheels(benchmark::State& state) {
     Setup& s = setup();
     const WheelRailContact contact(s.model);
     WheelsetContact rigid;
     PatchSet patches;
+    patches.detail = state.range(1) != 0 ? PatchDetail::Elements : PatchDetail::Forces;
     const std::array<RailFriction, 2> friction{};
     const double y = state.range(0) * 1e-4;  // lateral displacement, 0.1 mm
     int count = 0;
@@ -93,6 +100,6 @@ void WheelsetLookupAndBothWheels(benchmark::State& state) {
     }
     state.counters["patches"] = count;
 }
-BENCHMARK(WheelsetLookupAndBothWheels)->Arg(20)->Arg(75)->ArgName("y_0.1mm");
+BENCHMARK(WheelsetLookupAndBothWheels)->ArgsProduct({{20, 75}, {0, 1}})->ArgNames({"y_0.1mm", "elements"});
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -207,6 +208,26 @@ TEST(FastSim, FrictionalPowerEqualsCreepPower) {
             for (int k = 0; k < p.elementsPerStrip; ++k)
                 sum += p.powerDensity[p.index(j, k)] * p.elementArea(j);
         EXPECT_NEAR(sum, p.frictionalPower, 1e-9 * p.frictionalPower);
+    }
+}
+
+TEST(FastSim, ForcesOnlyGivesTheFullSolutionsForcesToTheBit) {
+    // A force evaluation of the dynamics skips the element distributions (PatchDetail::Forces);
+    // its forces, moment and frictional power must be those of the full solution, in adhesion,
+    // partial slip with spin and full slip.
+    const FastSim fastsim(steel());
+    for (const Creepages c : {Creepages{1e-4, -5e-5, 0.0}, Creepages{4e-4, 6e-4, -0.5}, Creepages{0.02, -0.01, 1.5}}) {
+        ContactPatch full = hertzPatch(6e-3, 4e-3, 6e4), forces = full;
+        std::fill(forces.tractionX.begin(), forces.tractionX.end(), -1.0);
+        fastsim.solve(full, c, 0.3, 25.0);
+        fastsim.solve(forces, c, 0.3, 25.0, PatchDetail::Forces);
+        EXPECT_EQ(forces.forceX, full.forceX);
+        EXPECT_EQ(forces.forceEta, full.forceEta);
+        EXPECT_EQ(forces.spinMoment, full.spinMoment);
+        EXPECT_EQ(forces.frictionalPower, full.frictionalPower);
+        EXPECT_GT(full.frictionalPower, 0.0);
+        EXPECT_EQ(forces.slipElements, 0);
+        EXPECT_EQ(forces.tractionX[0], -1.0);  // the distributions are left alone
     }
 }
 

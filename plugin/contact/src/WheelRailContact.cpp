@@ -147,7 +147,7 @@ void WheelRailContact::solveSide(Side side, const WheelsetContact& state, const 
         const ContactKinematics kin =
             contactKinematics(motion, side, referenceFromAxle(patch, pose), d);
         setConformalCreepage(patch, motion, side);
-        fastSim_.solve(patch, prescribed ? *prescribed : kin.creepages, friction.at(d), kin.speed);
+        fastSim_.solve(patch, prescribed ? *prescribed : kin.creepages, friction.at(d), kin.speed, out.detail);
         ++out.count;
     }
 }

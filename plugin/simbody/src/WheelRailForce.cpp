@@ -13,6 +13,7 @@ public:
             std::shared_ptr<WheelsetTrackContact> contact, const InertialRailBodies* rails)
         : forces_(forces), wheelset_(wheelset), contact_(std::move(contact)) {
         if (rails) rails_ = *rails;
+        patches_.detail = PatchDetail::Forces;  // the dynamics' own; calcPatches solves in full
     }
 
     WheelsetTrackContact& contact() { return *contact_; }

@@ -22,6 +22,10 @@
 
 namespace railwear {
 
+/// What a patch solution fills: the forces, spin moment and frictional power that the dynamics
+/// needs, or also the element distributions that wear models and RCF records consume.
+enum class PatchDetail { Forces, Elements };
+
 constexpr int kMaxStrips = 64;
 constexpr int kMaxElementsPerStrip = 64;
 
@@ -76,6 +80,7 @@ struct ContactPatch {
     double slipPower = 0.0;
     int slipElements = 0;
 
+    // Element distributions (and slipPower, slipElements): filled by PatchDetail::Elements only.
     std::vector<double> pressure;          ///< p at element centres [Pa]
     std::vector<double> tractionX, tractionEta;  ///< τ [Pa]
     std::vector<double> slipX, slipEta;    ///< s [m/s]

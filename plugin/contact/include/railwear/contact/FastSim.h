@@ -40,10 +40,11 @@ public:
                      MarchStart start = MarchStart::LeadingEdge);
 
     /// Tangential solution on a patch whose normal part is filled (strips, pressure). Writes
-    /// creepages, forces, moment, frictional power and every element's traction, slip and
-    /// power density. No allocation.
-    void solve(ContactPatch& patch, const Creepages& creepages, double friction,
-               double speed) const;
+    /// creepages, forces, moment and frictional power; with PatchDetail::Elements also every
+    /// element's pressure, traction, slip and power density, slipPower and slipElements (zero
+    /// otherwise). The forces are the same to the bit either way. No allocation.
+    void solve(ContactPatch& patch, const Creepages& creepages, double friction, double speed,
+               PatchDetail detail = PatchDetail::Elements) const;
 
     /// The three flexibilities [m³/N] this model uses for a patch and creepages.
     struct Flexibilities {
@@ -53,7 +54,7 @@ public:
                                 double friction) const;
 
 private:
-    static void normalisePower(ContactPatch& patch, double work);
+    static void normalisePower(ContactPatch& patch);
 
     ElasticMaterial material_;
     FlexibilityModel model_;

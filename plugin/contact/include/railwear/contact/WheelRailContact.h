@@ -53,10 +53,12 @@ struct ContactKinematics {
 ContactKinematics contactKinematics(const WheelsetMotion& motion, Side side,
                                     const Eigen::Vector3d& pointFromAxle, double contactAngle);
 
-/// The patches of one evaluation, storage reused between evaluations.
+/// The patches of one evaluation, storage reused between evaluations. `detail` says what the
+/// solutions fill: a force evaluation of the dynamics needs no element distributions.
 struct PatchSet {
     std::array<ContactPatch, 2 * kMaxSidePoints> patches;
     int count = 0;
+    PatchDetail detail = PatchDetail::Elements;
 };
 
 /// Force and moment on the wheel of one patch in the track frame, applied at the patch's
