@@ -6,6 +6,7 @@ railwear_add_library(railwear_contact contact
   src/Conicity.cpp
   src/ContactPatch.cpp
   src/ContactTable.cpp
+  src/ElementStations.cpp
   src/EllipticIntegrals.cpp
   src/FastSim.cpp
   src/HertzContact.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "ElementStations.h"
 #include "railwear/contact/KalkerCoefficients.h"
 
 namespace railwear {
@@ -193,12 +194,8 @@ void FastSim::solve(ContactPatch& p, const Creepages& c, double mu, double speed
     const Flexibilities f = flexibilities(p, c, mu);
     const int ns = p.stride, nx = p.elementsPerStrip;
 
-    // Per element index: x/a at the element centre and √(1 − (x/a)²).
-    std::array<double, kMaxElementsPerStrip> xf, root;
-    for (int k = 0; k < nx; ++k) {
-        xf[k] = 1.0 - (2.0 * k + 1.0) / nx;
-        root[k] = std::sqrt(1.0 - xf[k] * xf[k]);
-    }
+    const detail::ElementStations& stations = detail::elementStations(nx);
+    const auto &xf = stations.xf, &root = stations.root;
     alignas(64) Strips st;
     for (int j = 0; j < ns; ++j) {
         st.a[j] = p.stripHalfLength[j];

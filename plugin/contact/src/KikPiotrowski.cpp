@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "ElementStations.h"
 #include "HertzFactors.h"
 #include "StripKernel.h"
 
@@ -18,14 +19,9 @@ int paddedStride(int strips) { return (strips + 3) & ~3; }
 // centres sum to the normal force exactly, so that the discrete patch carries N.
 double discreteScale(const ContactPatch& p, double force) {
     const int n = p.elementsPerStrip;
-    double root = 0.0;
-    for (int k = 0; k < n; ++k) {
-        const double x = 1.0 - (2.0 * k + 1.0) / n;
-        root += std::sqrt(1.0 - x * x);
-    }
     double sum = 0.0;
     for (int j = 0; j < p.strips; ++j) sum += p.stripHalfLength[j] * p.stripHalfLength[j];
-    sum *= root * 2.0 / n * p.stripWidth;
+    sum *= detail::elementStations(n).rootSum * 2.0 / n * p.stripWidth;
     return sum > 0.0 ? force / sum : 0.0;
 }
 
