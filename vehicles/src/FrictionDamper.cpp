@@ -51,24 +51,27 @@ public:
         return kBristleUnit * SimTK::Vec3(z[zIndex_], z[zIndex_ + 1], z[zIndex_ + 2]);
     }
 
-    SimTK::Vec3 force(const SimTK::State& s) const {
+    // The friction force (moment) in A's axes for the largest one `bound`.
+    SimTK::Vec3 force(const SimTK::State& s, double bound) const {
         const SimTK::Vec3 f = -p_.stickStiffness * bristle(s);
-        const double magnitude = f.norm(), bound = limit(s);
+        const double magnitude = f.norm();
         return magnitude > bound ? f * (bound / magnitude) : f;
     }
+    SimTK::Vec3 force(const SimTK::State& s) const { return force(s, limit(s)); }
 
+    // The force, and the bristle's rate with it: ż may be written while Dynamics is realized,
+    // and here the stations and the normal force are at hand (read again in
+    // realizeAcceleration, they cost as much as the force itself).
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
         const detail::StationPair p = stations(s);
-        const SimTK::Vec3 f = p.rotationA() * force(s);
+        const double bound = limit(s);
+        const SimTK::Vec3 f = p.rotationA() * force(s, bound);
         if (p_.yaw) p.applyTorque(f, bodyForces);
         else p.applyForce(f, bodyForces);
-    }
-
-    void realizeAcceleration(const SimTK::State& s) const override {
         // Dahl: ż = v − |v|·z/z_max.
-        const SimTK::Vec3 v = sliding(stations(s)), z = bristle(s);
-        const double reach = std::max(limit(s) / p_.stickStiffness, p_.yaw ? kMinimumReach / std::max(p_.radius, 1e-3) : kMinimumReach);
+        const SimTK::Vec3 v = sliding(p), z = bristle(s);
+        const double reach = std::max(bound / p_.stickStiffness, p_.yaw ? kMinimumReach / std::max(p_.radius, 1e-3) : kMinimumReach);
         const SimTK::Vec3 zdot = v - (v.norm() / reach) * z;
         SimTK::Vector& out = forces_.updZDot(s);
         for (int i = 0; i < 3; ++i) out[zIndex_ + i] = zdot[i] / kBristleUnit;
