@@ -1,6 +1,7 @@
 #include "railwear/contact/KikPiotrowski.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -120,10 +121,12 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
     patch.elementsPerStrip = std::min(kMaxElementsPerStrip, parameters_.elementsPerStrip);
     patch.stripWidth = dEta;
     const detail::StripKernel& kernel = detail::stripKernel();
+    std::array<SeparationNode, kMaxStrips> nodes;
+    h.sampleCentres(etaLo, dEta, n, nodes.data());
     double d1 = 0.0, d3 = 0.0, area = 0.0, longest = 0.0;
     for (int j = 0; j < n; ++j) {
         const double eta = etaLo + (j + 0.5) * dEta;
-        const SeparationNode node = h.at(eta);
+        const SeparationNode& node = nodes[j];
         const double g = overlap.atPoint + overlap.slope * eta - node.h - threshold;
         const double a = std::sqrt(std::max(0.0, 2.0 * node.radius * g * lengthScale / cosDelta));
         patch.stripEta[j] = eta;

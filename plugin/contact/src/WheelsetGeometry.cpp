@@ -67,20 +67,32 @@ double SeparationView::upper() const {
     return hi;
 }
 
+namespace {
+
+// Adds source s's weighted, linearly interpolated sample at η to out.
+[[gnu::always_inline]] inline void addSample(const SeparationView::Source& s, double inverseStep, double eta, SeparationNode& out) {
+    const double u = std::clamp((eta + s.shift - s.origin) * inverseStep, 0.0, s.count - 1.0);
+    const int k = std::min(static_cast<int>(u), s.count - 2);
+    const double f = u - k;
+    const SeparationNode &a = s.nodes[k], &b = s.nodes[k + 1];
+    out.h += s.weight * (a.h + f * (b.h - a.h));
+    out.radius += s.weight * (a.radius + f * (b.radius - a.radius));
+    out.wheelArc += s.weight * (a.wheelArc + f * (b.wheelArc - a.wheelArc));
+    out.railArc += s.weight * (a.railArc + f * (b.railArc - a.railArc));
+}
+
+}  // namespace
+
 SeparationNode SeparationView::at(double eta) const {
     SeparationNode out{0.0, 0.0, 0.0, 0.0};
-    for (int i = 0; i < count_; ++i) {
-        const Source& s = sources_[i];
-        const double u = std::clamp((eta + s.shift - s.origin) * inverseStep_, 0.0, s.count - 1.0);
-        const int k = std::min(static_cast<int>(u), s.count - 2);
-        const double f = u - k;
-        const SeparationNode &a = s.nodes[k], &b = s.nodes[k + 1];
-        out.h += s.weight * (a.h + f * (b.h - a.h));
-        out.radius += s.weight * (a.radius + f * (b.radius - a.radius));
-        out.wheelArc += s.weight * (a.wheelArc + f * (b.wheelArc - a.wheelArc));
-        out.railArc += s.weight * (a.railArc + f * (b.railArc - a.railArc));
-    }
+    for (int i = 0; i < count_; ++i) addSample(sources_[i], inverseStep_, eta, out);
     return out;
+}
+
+void SeparationView::sampleCentres(double first, double spacing, int n, SeparationNode* out) const {
+    for (int j = 0; j < n; ++j) out[j] = {0.0, 0.0, 0.0, 0.0};
+    for (int i = 0; i < count_; ++i)
+        for (int j = 0; j < n; ++j) addSample(sources_[i], inverseStep_, first + (j + 0.5) * spacing, out[j]);
 }
 
 double SeparationView::separation(double eta) const {

@@ -117,6 +117,9 @@ public:
     SeparationNode at(double eta) const;
     /// The separation h alone (cheaper where only it is needed).
     double separation(double eta) const;
+    /// at() on the n points η_j = first + (j + ½)·spacing, into out[0..n): the same values, one
+    /// source at a time (a patch's strips read theirs so).
+    void sampleCentres(double first, double spacing, int n, SeparationNode* out) const;
 
 private:
     std::array<Source, 4> sources_{};
