@@ -123,7 +123,7 @@ struct Evolution {
                    experiments[m].vehicle.wheelset.dimensions() == experiments[n].vehicle.wheelset.dimensions();
         });
         std::vector<std::shared_ptr<const WheelsetTrackContact>> tables(experiments.size());
-        detail::buildTables(
+        detail::buildOnce(
             source,
             [&](std::size_t n) {
                 const Experiment& x = experiments[n];

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -43,15 +44,31 @@ std::vector<std::size_t> firstAlike(std::size_t count, Same&& same) {
     return source;
 }
 
+/// Runs `task`(m) for every m < count in parallel; an exception is rethrown after all have run,
+/// the one of the lowest m, so that the error a run reports does not depend on the threads.
+template <class Task>
+void parallelForEach(std::size_t count, Task&& task) {
+    std::vector<std::exception_ptr> failed(count);
+    tbb::parallel_for(std::size_t(0), count, [&](std::size_t m) {
+        try {
+            task(m);
+        } catch (...) {
+            failed[m] = std::current_exception();
+        }
+    });
+    for (const auto& e : failed)
+        if (e) std::rethrow_exception(e);
+}
+
 /// With `build` (n), the items that are their own source (firstAlike), in parallel; then with
 /// `share` (n, source[n]) every other one, also in parallel (each share writes only its own item
-/// and reads a built one).
+/// and reads a built one). For contact tables, worn profiles and control parameters alike.
 template <class Build, class Share>
-void buildTables(const std::vector<std::size_t>& source, Build&& build, Share&& share) {
+void buildOnce(const std::vector<std::size_t>& source, Build&& build, Share&& share) {
     std::vector<std::size_t> own, shared;
     for (std::size_t n = 0; n < source.size(); ++n) (source[n] == n ? own : shared).push_back(n);
-    tbb::parallel_for(std::size_t(0), own.size(), [&](std::size_t m) { build(own[m]); });
-    tbb::parallel_for(std::size_t(0), shared.size(), [&](std::size_t m) { share(shared[m], source[shared[m]]); });
+    parallelForEach(own.size(), [&](std::size_t m) { build(own[m]); });
+    parallelForEach(shared.size(), [&](std::size_t m) { share(shared[m], source[shared[m]]); });
 }
 
 }  // namespace railwear::detail

@@ -34,7 +34,7 @@ namespace railwear {
 namespace {
 
 namespace fs = std::filesystem;
-using detail::buildTables;
+using detail::buildOnce;
 using detail::depthFile;
 using detail::firstAlike;
 using detail::kParametersFile;
@@ -140,7 +140,7 @@ struct Evolution {
             return tracks[jobs[m].first]->rails.laysSameAs(tracks[jobs[n].first]->rails) &&
                    sameWheels(reference, jobs[m].second, jobs[n].second) && sameWheels(tabled, jobs[m].second, jobs[n].second);
         });
-        buildTables(
+        buildOnce(
             source,
             [&](std::size_t n) {
                 const auto [i, k] = jobs[n];
@@ -288,15 +288,16 @@ struct Evolution {
         const auto like = firstAlike(current.size(), [&](std::size_t m, std::size_t n) {
             return sameProfile(current[m], current[n]) && h[m].volumes() == h[n].volumes() && radiusAtZero[m] == radiusAtZero[n];
         });
-        std::vector<WornProfile> worn;
-        for (std::size_t w = 0; w < current.size(); ++w)
-            worn.push_back(like[w] < w ? worn[like[w]] : wearWheelProfile(current[w], WearDistribution(h[w]), radiusAtZero[w], o));
+        std::vector<std::optional<WornProfile>> worn(current.size());
+        buildOnce(
+            like, [&](std::size_t w) { worn[w] = wearWheelProfile(current[w], WearDistribution(h[w]), radiusAtZero[w], o); },
+            [&](std::size_t w, std::size_t from) { worn[w] = worn[from]; });
         for (std::size_t w = 0; w < current.size(); ++w) {
-            deepest = std::max(deepest, worn[w].maxDepth);
-            if (!worn[w].rolledBack.empty())
+            deepest = std::max(deepest, worn[w]->maxDepth);
+            if (!worn[w]->rolledBack.empty())
                 log += "step " + std::to_string(step) + ": wheelset " + std::to_string(w / 2 + 1) + " " + sideName(w % 2) +
-                       ": degenerated section rolled back (" + std::to_string(worn[w].rolledBackVolume * 1e9) + " mm^3)\n";
-            next[w] = worn[w].profile;
+                       ": degenerated section rolled back (" + std::to_string(worn[w]->rolledBackVolume * 1e9) + " mm^3)\n";
+            next[w] = worn[w]->profile;
             next[w].setName(reference[w].name());
         }
         current = std::move(next);
@@ -308,7 +309,7 @@ struct Evolution {
         const auto source = firstAlike(jobs.size(), [&](std::size_t m, std::size_t n) {
             return sameWheels(tabled, jobs[m].second, jobs[n].second) && contact(jobs[m])->sharesRailsWith(*contact(jobs[n]));
         });
-        buildTables(
+        buildOnce(
             source,
             [&](std::size_t n) {
                 const int k = jobs[n].second;
@@ -324,8 +325,9 @@ struct Evolution {
             return sameProfile(current[m], current[n]) && sameProfile(reference[m], reference[n]);
         });
         std::vector<WheelControlParameters> out(current.size());
-        for (std::size_t w = 0; w < current.size(); ++w)
-            out[w] = like[w] < w ? out[like[w]] : wheelControlParameters(current[w], &reference[w]);
+        buildOnce(
+            like, [&](std::size_t w) { out[w] = wheelControlParameters(current[w], &reference[w]); },
+            [&](std::size_t w, std::size_t from) { out[w] = out[from]; });
         return out;
     }
 
