@@ -51,7 +51,7 @@ public:
         return kBristleUnit * SimTK::Vec3(z[zIndex_], z[zIndex_ + 1], z[zIndex_ + 2]);
     }
 
-    // The friction force (moment) in A's axes for the largest one `bound`.
+    // The friction force (moment) in A's axes, cut to `bound`.
     SimTK::Vec3 force(const SimTK::State& s, double bound) const {
         const SimTK::Vec3 f = -p_.stickStiffness * bristle(s);
         const double magnitude = f.norm();

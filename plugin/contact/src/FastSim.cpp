@@ -102,8 +102,8 @@ template <bool Elements>
 }
 
 // The two details as functions of their own, cloned for AVX-512 (x86-64-v4) and AVX2 with
-// run-time dispatch where the machine has them (AVX-512 took the full march from 2.2 to 1.5 µs
-// per 20 × 20 patch on an Intel core).
+// run-time dispatch where the machine has them (on an EPYC with AVX-512, AVX-512 took the full
+// march from 2.2 to 1.5 µs per 20 × 20 patch).
 #define RAILWEAR_MARCH_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 RAILWEAR_MARCH_CLONES void marchElements(int strips, double xf, double xfStep, double root, double stepFraction,
                                          const MarchConstants& m, Strips& __restrict s, ElementOutputs o, int row) {
