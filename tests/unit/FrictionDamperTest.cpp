@@ -17,13 +17,16 @@ namespace {
 
 // A block on a vertical slider from Ground with a spring, and the friction damper between them
 // whose normal force N0 is carried by a second element across the slider (along x, where the
-// block cannot move), so that it stays constant.
+// block cannot move), so that it stays constant. The damper acts at the normal element's
+// stations (the origins), or at `damperStation` on both (the block does not rotate, so it slides
+// alike there).
 struct Block : RailSystem {
     SimTK::MobilizedBody::Slider block;
     SuspensionElement spring, normal;
     FrictionDamper friction;
 
-    Block(double mass, double stiffness, double preload, double phi, std::optional<double> amplitude) {
+    Block(double mass, double stiffness, double preload, double phi, std::optional<double> amplitude,
+          const SimTK::Vec3& damperStation = SimTK::Vec3(0)) {
         const SimTK::Transform vertical(SimTK::Rotation(-SimTK::Pi / 2, SimTK::YAxis));  // slider x → z
         block = SimTK::MobilizedBody::Slider(matter.updGround(), vertical,
                                              SimTK::Body::Rigid(SimTK::MassProperties(mass, SimTK::Vec3(0), SimTK::Inertia(1))),
@@ -36,7 +39,7 @@ struct Block : RailSystem {
         normal = SuspensionElement(forces, matter.updGround(), block, SimTK::Vec3(0), SimTK::Vec3(0), across);
         FrictionParameters p;
         p.coefficient = phi;
-        friction = FrictionDamper(forces, matter.updGround(), block, SimTK::Vec3(0), SimTK::Vec3(0), normal, 0, p);
+        friction = FrictionDamper(forces, matter.updGround(), block, damperStation, damperStation, normal, 0, p);
         if (amplitude) SimTK::Motion::Sinusoid(block, SimTK::Motion::Position, *amplitude, 2 * SimTK::Pi, 0.0);
         system.realizeTopology();
     }
@@ -66,10 +69,11 @@ TEST(FrictionDamper, HysteresisLoopIsTwiceTheFrictionForceWide) {
     EXPECT_NEAR((down - up) / (2.0 * 0.1 * 20e3), 1.0, 0.05) << "up " << up << " N, down " << down << " N";
 }
 
-TEST(FrictionDamper, FreeOscillationLosesFourFOverKPerCycle) {
-    // m = 600 kg, k = 3.88 MN/m (f = 12.8 Hz), F = φN0 = 0.05·20 kN: released at 10 mm the
-    // amplitude falls by 4F/k = 1.03 mm per cycle.
-    Block b(600.0, 3.88e6, 20e3, 0.05, std::nullopt);
+namespace {
+
+// Peaks of the block released at 10 mm (m = 600 kg, k = 3.88 MN/m, φN0 = 0.05·20 kN).
+std::vector<double> freePeaks(const SimTK::Vec3& damperStation = SimTK::Vec3(0)) {
+    Block b(600.0, 3.88e6, 20e3, 0.05, std::nullopt, damperStation);
     SimTK::State s = b.system.getDefaultState();
     b.block.setOneQ(s, 0, 10e-3);
     SimTK::RungeKuttaMersonIntegrator integrator(b.system);
@@ -85,8 +89,26 @@ TEST(FrictionDamper, FreeOscillationLosesFourFOverKPerCycle) {
         before = previous;
         previous = d;
     }
+    return peaks;
+}
+
+}  // namespace
+
+TEST(FrictionDamper, FreeOscillationLosesFourFOverKPerCycle) {
+    // f = 12.8 Hz, F = φN0 = 1 kN: released at 10 mm the amplitude falls by 4F/k = 1.03 mm per
+    // cycle.
+    const std::vector<double> peaks = freePeaks();
     ASSERT_GE(peaks.size(), 3u);
     const double loss = 4.0 * 0.05 * 20e3 / 3.88e6;
     EXPECT_NEAR((10e-3 - peaks[0]) / loss, 1.0, 0.05) << "first peak " << peaks[0];
     EXPECT_NEAR((peaks[0] - peaks[1]) / loss, 1.0, 0.05);
+}
+
+TEST(FrictionDamper, ReadsTheNormalForceAlikeAtItsSpringsStationsAndElsewhere) {
+    // At the normal element's own stations the damper reads the normal force from the stations
+    // it has read already; elsewhere through the element. The same physics either way.
+    const std::vector<double> shared = freePeaks(), apart = freePeaks(SimTK::Vec3(0.2, 0.1, 0.0));
+    ASSERT_EQ(shared.size(), apart.size());
+    ASSERT_GE(shared.size(), 3u);
+    for (std::size_t i = 0; i < shared.size(); ++i) EXPECT_NEAR(shared[i], apart[i], 1e-9) << "peak " << i;
 }

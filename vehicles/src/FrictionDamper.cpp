@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "StationPair.h"
+#include "SuspensionElementImplementation.h"
 
 namespace railwear {
 namespace {
@@ -20,19 +20,26 @@ constexpr double kBristleUnit = 1e-5;
 
 class FrictionDamper::Implementation : public SimTK::Force::Custom::Implementation {
 public:
+    // `sharedNormal`: the normal element's implementation where it acts at this damper's own
+    // bodies and stations, else null.
     Implementation(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& a,
                    const SimTK::MobilizedBody& b, const SimTK::Vec3& sa, const SimTK::Vec3& sb,
-                   const SuspensionElement& normal, int axis, const FrictionParameters& p)
-        : forces_(forces), a_(a), b_(b), stationA_(sa), stationB_(sb), normal_(normal), axis_(axis), p_(p) {}
+                   const SuspensionElement& normal, const SuspensionElement::Implementation* sharedNormal, int axis,
+                   const FrictionParameters& p)
+        : forces_(forces), a_(a), b_(b), stationA_(sa), stationB_(sb), normal_(normal), sharedNormal_(sharedNormal),
+          axis_(axis), p_(p) {}
 
     void realizeTopology(SimTK::State& s) const override {
         zIndex_ = forces_.allocateZ(s, SimTK::Vector(3, 0.0));
     }
 
 
-    // Largest friction force (moment) φN (φNr) now.
-    double limit(const SimTK::State& s) const {
-        return p_.coefficient * std::abs(normal_.getForce(s)[axis_]) * (p_.yaw ? p_.radius : 1.0);
+    // Largest friction force (moment) φN (φNr) now, p the damper's stations in s: the wedges,
+    // the centre bowl and the side bearers share theirs with their springs, whose bodies are
+    // then not read a second time (every Simbody accessor costs a dynamic_cast here).
+    double limit(const SimTK::State& s, const detail::StationPair& p) const {
+        const SimTK::Vec3 n = sharedNormal_ ? sharedNormal_->force(p) : normal_.getForce(s);
+        return p_.coefficient * std::abs(n[axis_]) * (p_.yaw ? p_.radius : 1.0);
     }
 
     detail::StationPair stations(const SimTK::State& s) const { return {a_, b_, stationA_, stationB_, s}; }
@@ -57,7 +64,7 @@ public:
         const double magnitude = f.norm();
         return magnitude > bound ? f * (bound / magnitude) : f;
     }
-    SimTK::Vec3 force(const SimTK::State& s) const { return force(s, limit(s)); }
+    SimTK::Vec3 force(const SimTK::State& s) const { return force(s, limit(s, stations(s))); }
 
     // The force, and the bristle's rate with it: ż may be written while Dynamics is realized,
     // and here the stations and the normal force are at hand (read again in
@@ -65,7 +72,7 @@ public:
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
         const detail::StationPair p = stations(s);
-        const double bound = limit(s);
+        const double bound = limit(s, p);
         const SimTK::Vec3 f = p.rotationA() * force(s, bound);
         if (p_.yaw) p.applyTorque(f, bodyForces);
         else p.applyForce(f, bodyForces);
@@ -86,6 +93,7 @@ private:
     SimTK::MobilizedBody a_, b_;
     SimTK::Vec3 stationA_, stationB_;
     SuspensionElement normal_;
+    const SuspensionElement::Implementation* sharedNormal_;
     int axis_;
     FrictionParameters p_;
     mutable SimTK::ZIndex zIndex_;
@@ -95,7 +103,9 @@ FrictionDamper::FrictionDamper(SimTK::GeneralForceSubsystem& forces, const SimTK
                                const SimTK::MobilizedBody& b, const SimTK::Vec3& stationA,
                                const SimTK::Vec3& stationB, const SuspensionElement& normal,
                                int normalAxis, const FrictionParameters& parameters)
-    : SimTK::Force::Custom(forces, new Implementation(forces, a, b, stationA, stationB, normal, normalAxis, parameters)) {}
+    : SimTK::Force::Custom(forces, new Implementation(forces, a, b, stationA, stationB, normal,
+                                                      normal.impl().actsBetween(a, b, stationA, stationB) ? &normal.impl() : nullptr,
+                                                      normalAxis, parameters)) {}
 
 const FrictionDamper::Implementation& FrictionDamper::impl() const {
     return dynamic_cast<const Implementation&>(getImplementation());

@@ -51,6 +51,9 @@ public:
     SimTK::Vec3 getForce(const SimTK::State& state) const;
 
 private:
+    // A friction damper whose normal element acts at its own stations reads the normal force
+    // from the stations it has already read (FrictionDamper.cpp).
+    friend class FrictionDamper;
     class Implementation;
     const Implementation& impl() const;
 };
