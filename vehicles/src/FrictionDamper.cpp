@@ -33,7 +33,6 @@ public:
         zIndex_ = forces_.allocateZ(s, SimTK::Vector(3, 0.0));
     }
 
-
     // Largest friction force (moment) φN (φNr) now, p the damper's stations in s: the wedges,
     // the centre bowl and the side bearers share theirs with their springs, whose bodies are
     // then not read a second time (every Simbody accessor costs a dynamic_cast here).

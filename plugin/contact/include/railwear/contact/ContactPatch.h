@@ -73,7 +73,8 @@ struct ContactPatch {
     double speed = 0.0;                      ///< rolling speed V [m/s]
     double forceX = 0.0, forceEta = 0.0;     ///< creep forces on the wheel [N]
     double spinMoment = 0.0;                 ///< about the normal through the reference point [N·m]
-    /// Dissipated power −V·(ξ·Fx + η·Fη + φ·Mz) ≥ 0, the sum of the element densities [W]
+    /// Dissipated power −V·(ξ·Fx + η·Fη + φ·Mz) ≥ 0 (each strip with its own ξ), the sum of the
+    /// element densities where they are filled [W]
     double frictionalPower = 0.0;
     /// FASTSIM's own estimate ∬ −τ·s dA from the elements' slip before the densities are
     /// scaled to frictionalPower: a check of the discretisation (FastSim.h) [W]
