@@ -119,14 +119,14 @@ RAILWEAR_MARCH_CLONES void marchForces(int strips, double xf, double xfStep, dou
 // (cut to the bound at the half element's middle) and is then released at the edge,
 // dissipating the elastic energy it stored, booked to the last element. Returns the patch's
 // slip estimate of the dissipation (the strips' and these releases) [W].
-double releaseAtTrailingEdge(ContactPatch& p, const Strips& st, const MarchConstants& m, double l1) {
+double releaseAtTrailingEdge(ContactPatch& p, const Strips& st, const MarchConstants& m) {
     const int nx = p.elementsPerStrip, last = (nx - 1) * p.stride;
     const double quarter = std::sqrt(1.0 - (1.0 - 0.5 / nx) * (1.0 - 0.5 / nx));  // √(1 − (x/a)²)
     double dissipation = 0.0;
     for (int j = 0; j < p.strips; ++j) {
         if (st.a[j] <= 0.0) continue;
         const double x = -st.a[j] + 0.25 * st.dx[j], h = 0.5 * st.dx[j];
-        const double gx = st.xi[j] / l1 - m.ks * st.dy[j], gy = m.ky + m.ks * x;
+        const double gx = st.xi[j] * m.inverseL1 - m.ks * st.dy[j], gy = m.ky + m.ks * x;
         const double wx = st.xi[j] - m.phi * st.dy[j], wy = m.eta + m.phi * x;
         const double rate = m.speed * std::sqrt((wx * wx + wy * wy) / (gx * gx + gy * gy + tiny));
         const double tx = st.tx[j], ty = st.ty[j];
@@ -239,7 +239,7 @@ void FastSim::solve(ContactPatch& p, const Creepages& c, double mu, double speed
     int slipping = 0;
     for (int j = 0; j < p.strips; ++j) slipping += static_cast<int>(st.slips[j]);
     p.slipElements = slipping;
-    p.slipPower = releaseAtTrailingEdge(p, st, mc, f.l1);
+    p.slipPower = releaseAtTrailingEdge(p, st, mc);
     normalisePower(p);
 }
 
