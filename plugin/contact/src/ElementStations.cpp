@@ -12,6 +12,7 @@ std::array<ElementStations, kMaxElementsPerStrip> tabulate() {
     std::array<ElementStations, kMaxElementsPerStrip> table{};
     for (int n = 1; n <= kMaxElementsPerStrip; ++n) {
         ElementStations& s = table[n - 1];
+        s.count = n;
         for (int k = 0; k < n; ++k) {
             s.xf[k] = 1.0 - (2.0 * k + 1.0) / n;
             s.root[k] = std::sqrt(1.0 - s.xf[k] * s.xf[k]);

@@ -11,6 +11,7 @@
 namespace railwear::detail {
 
 struct ElementStations {
+    int count = 0;                                  ///< elements per strip
     std::array<double, kMaxElementsPerStrip> xf;    ///< x/a at element centres
     std::array<double, kMaxElementsPerStrip> root;  ///< √(1 − xf²)
     double rootSum = 0.0;                           ///< Σ root

@@ -101,17 +101,31 @@ template <bool Elements>
     }
 }
 
+// The whole march, element row by element row, in one function so that the out-of-order core
+// overlaps a row's divisions with the next row's (the rows are a dependence chain through the
+// carried traction, the strips of a row are not). The step into the first element starts at
+// the leading edge, or one whole element before its centre (MarchStart); either way the traction
+// rate is taken at its middle.
+template <bool Elements>
+[[gnu::always_inline]] inline void marchRows(int strips, const detail::ElementStations& stations, double firstStep,
+                                             const MarchConstants& m, Strips& __restrict s, ElementOutputs o) {
+    const int nx = stations.count;
+    marchStep<Elements>(strips, stations.xf[0], 1.0 - (1.0 - firstStep) / nx, stations.root[0], firstStep, m, s, o, 0);
+    for (int k = 1; k < nx; ++k)
+        marchStep<Elements>(strips, stations.xf[k], 1.0 - 2.0 * k / nx, stations.root[k], 1.0, m, s, o, k * strips);
+}
+
 // The two details as functions of their own, cloned for AVX-512 (x86-64-v4) and AVX2 with
 // run-time dispatch where the machine has them (on an EPYC with AVX-512, AVX-512 took the full
 // march from 2.2 to 1.5 µs per 20 × 20 patch).
 #define RAILWEAR_MARCH_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
-RAILWEAR_MARCH_CLONES void marchElements(int strips, double xf, double xfStep, double root, double stepFraction,
-                                         const MarchConstants& m, Strips& __restrict s, ElementOutputs o, int row) {
-    marchStep<true>(strips, xf, xfStep, root, stepFraction, m, s, o, row);
+RAILWEAR_MARCH_CLONES void marchElements(int strips, const detail::ElementStations& stations, double firstStep,
+                                         const MarchConstants& m, Strips& __restrict s, ElementOutputs o) {
+    marchRows<true>(strips, stations, firstStep, m, s, o);
 }
-RAILWEAR_MARCH_CLONES void marchForces(int strips, double xf, double xfStep, double root, double stepFraction,
-                                       const MarchConstants& m, Strips& __restrict s, ElementOutputs o, int row) {
-    marchStep<false>(strips, xf, xfStep, root, stepFraction, m, s, o, row);
+RAILWEAR_MARCH_CLONES void marchForces(int strips, const detail::ElementStations& stations, double firstStep,
+                                       const MarchConstants& m, Strips& __restrict s, ElementOutputs o) {
+    marchRows<false>(strips, stations, firstStep, m, s, o);
 }
 #undef RAILWEAR_MARCH_CLONES
 
@@ -195,7 +209,6 @@ void FastSim::solve(ContactPatch& p, const Creepages& c, double mu, double speed
     const int ns = p.stride, nx = p.elementsPerStrip;
 
     const detail::ElementStations& stations = detail::elementStations(nx);
-    const auto &xf = stations.xf, &root = stations.root;
     alignas(64) Strips st;
     for (int j = 0; j < ns; ++j) {
         st.a[j] = p.stripHalfLength[j];
@@ -211,11 +224,7 @@ void FastSim::solve(ContactPatch& p, const Creepages& c, double mu, double speed
     const MarchConstants mc{p.pressureScale, mu, 1.0 / f.l1, c.eta / f.l2, c.phi / f.l3, c.eta, c.phi, speed};
     const bool elements = detail == PatchDetail::Elements;
     const auto march = elements ? marchElements : marchForces;
-    // The step into the first element starts at the leading edge, or one whole element
-    // before its centre (MarchStart); either way the traction rate is taken at its middle.
-    const double firstStep = start_ == MarchStart::LeadingEdge ? 0.5 : 1.0;
-    march(ns, xf[0], 1.0 - (1.0 - firstStep) / nx, root[0], firstStep, mc, st, out, 0);
-    for (int k = 1; k < nx; ++k) march(ns, xf[k], 1.0 - 2.0 * k / nx, root[k], 1.0, mc, st, out, k * ns);
+    march(ns, stations, start_ == MarchStart::LeadingEdge ? 0.5 : 1.0, mc, st, out);
 
     double fx = 0.0, fy = 0.0, mz = 0.0, rigidWork = 0.0;
     for (int j = 0; j < p.strips; ++j) {
