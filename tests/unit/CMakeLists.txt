@@ -11,6 +11,7 @@ railwear_add_test(test_track_layout SOURCES TrackLayoutTest.cpp LIBRARIES RailWe
 railwear_add_test(test_irregularities SOURCES IrregularitiesTest.cpp LIBRARIES RailWear::track)
 railwear_add_test(test_wheel_rail_force SIMBODY SOURCES WheelRailForceTest.cpp LIBRARIES RailWear::plugin)
 railwear_add_test(test_linearised_modes SIMBODY SOURCES LinearisedModesTest.cpp LIBRARIES RailWear::plugin)
+railwear_add_test(test_mat66_inverse SIMBODY SOURCES Mat66InverseTest.cpp LIBRARIES RailWear::plugin)
 railwear_add_test(test_spin_inertia_scaling SIMBODY SOURCES SpinInertiaScalingTest.cpp LIBRARIES RailWear::plugin)
 railwear_add_test(test_inertial_rails SIMBODY SOURCES InertialRailsTest.cpp LIBRARIES RailWear::plugin)
 railwear_add_test(test_wheelset_track_contact SOURCES WheelsetTrackContactTest.cpp LIBRARIES RailWear::track)
