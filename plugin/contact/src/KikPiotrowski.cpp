@@ -137,9 +137,7 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
         patch.stripCreepOffset[j] = 0.0;
         if (a <= 0.0) continue;
         d1 += 0.5 * pi * a * a * dEta;
-        const double inverseA = 1.0 / a;
-        d3 += a * a * (kernel((eta + 0.5 * dEta - etaMax) * inverseA) -
-                       kernel((eta - 0.5 * dEta - etaMax) * inverseA));
+        d3 += a * a * (kernel(eta + 0.5 * dEta - etaMax, a) - kernel(eta - 0.5 * dEta - etaMax, a));
         area += 2.0 * a * dEta;
         longest = std::max(longest, 2.0 * a);
     }

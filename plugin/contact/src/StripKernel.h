@@ -14,15 +14,17 @@ namespace railwear::detail {
 
 /// F(u) from a table on a uniform grid of s = u/(1 + u) ∈ [0, 1): fine where F bends, covering
 /// u < 8191, with the singular start and the logarithmic tail analytic. The evaluation is
-/// inline: Kik-Piotrowski calls it twice per strip.
+/// inline: Kik-Piotrowski calls it twice per strip, as F(y/a) for an offset y and a half-length
+/// a, whose s = |y|/(a + |y|) takes one division.
 class StripKernel {
 public:
     static constexpr int kNodes = 8192;
     StripKernel();
 
-    double operator()(double u) const {
-        const double magnitude = std::abs(u);
-        return std::copysign(positive(magnitude), u);
+    /// F(y/a), a > 0.
+    double operator()(double y, double a) const {
+        const double magnitude = std::abs(y);
+        return std::copysign(positive(magnitude, a), y);
     }
 
 private:
@@ -30,10 +32,11 @@ private:
     static constexpr double kSmall = 1e-3;
     static double smallF(double u) { return u > 0.0 ? 2.0 * u * std::log(4.0 / u) : 0.0; }
 
-    double positive(double u) const {
-        if (u <= kSmall) return smallF(u);
-        if (u >= lastU_) return values_.back() + 0.5 * std::numbers::pi * std::log(u / lastU_);
-        const double position = u / (1.0 + u) * kNodes;
+    // F(y/a) for y ≥ 0.
+    double positive(double y, double a) const {
+        if (y <= kSmall * a) return smallF(y / a);
+        if (y >= lastU_ * a) return values_.back() + 0.5 * std::numbers::pi * std::log(y / (lastU_ * a));
+        const double position = y / (a + y) * kNodes;
         // u just below lastU_ can round to the last node: interpolate in the last cell then.
         const int i = std::min(static_cast<int>(position), kNodes - 2);
         const double f = position - i;
