@@ -7,8 +7,8 @@
 /// D = Hᵀ·P·H through SimTK::lapackInverse<6> (SimTKcommon/internal/SmallMatrixMixed.h:
 /// SimTK::inverse() has closed forms up to 3 × 3 only), that is, LAPACK's dgetrf and dgetri with
 /// their workspace queries and BLAS calls. A rail vehicle is all Free bodies (car body, bolsters,
-/// side frames, wheelsets): on the loaded 18-100 wagon at 80 km/h those calls took about a sixth
-/// of the run's time, ten times what the arithmetic of a 6 × 6 inverse needs.
+/// side frames, wheelsets): on the loaded 18-100 wagon at 80 km/h perf counts a tenth of the
+/// run's samples in LAPACK and BLAS, and the run is a sixth faster with the elimination below.
 ///
 /// How: the specialisation below is the same inverse by Gauss–Jordan elimination with partial
 /// pivoting (row interchanges, undone as column interchanges), unrolled by the compiler for
