@@ -29,6 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using detail::WearTask;
 
+using detail::csvMillimetres;
 using detail::iterationName;
 using detail::kRailParametersFile;
 using detail::kRailParametersHeader;
@@ -221,7 +222,8 @@ struct Evolution {
             writeProfile(detail::railProfileFile(out, iteration, m).string(), current[m]);
             const RailControlParameters w = railControlParameters(current[m], reference[m]);
             std::snprintf(b, sizeof b, "%d,%.3f,%s,%.4f,%.4f,%.4f,%.4f\n", iteration,
-                          iteration * project.wear.tonnage * 1e-9, side, 1e3 * w.W1, 1e3 * w.W2, 1e3 * w.W3, 1e3 * w.W4);
+                          iteration * project.wear.tonnage * 1e-9, side, csvMillimetres(w.W1), csvMillimetres(w.W2),
+                          csvMillimetres(w.W3), csvMillimetres(w.W4));
             rows += b;
         }
         files.appendCsv(rows);

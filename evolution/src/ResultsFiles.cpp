@@ -60,6 +60,8 @@ void AppendedFiles::cutBack() const {
     detail::cutBack(log_, logBytes_);
 }
 
+double csvValue(double v, int decimals) { return std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v; }
+
 std::string depthRows(const std::string& name, const Profile& reference, const Profile& before, const Profile& after) {
     constexpr double kSpacing = 0.5e-3;
     std::map<long, double> previous;
@@ -69,7 +71,8 @@ std::string depthRows(const std::string& name, const Profile& reference, const P
     for (const DepthSample& d : wearDepth(reference, after, kSpacing)) {
         const auto p = previous.find(std::lround(d.arc / kSpacing));
         if (p == previous.end()) continue;
-        std::snprintf(b, sizeof b, "%s,%.3f,%.6f,%.6f\n", name.c_str(), 1e3 * d.arc, 1e3 * (d.depth - p->second), 1e3 * d.depth);
+        std::snprintf(b, sizeof b, "%s,%.3f,%.6f,%.6f\n", name.c_str(), 1e3 * d.arc, csvValue(1e3 * (d.depth - p->second), 6),
+                      csvValue(1e3 * d.depth, 6));
         rows += b;
     }
     return rows;

@@ -40,6 +40,12 @@ private:
     std::uintmax_t csvBytes_ = 0, logBytes_ = 0;
 };
 
+/// v as a CSV shows it with `decimals` decimals, but 0 where that would read "-0.000…": a profile
+/// update's sub-resolution noise is no wear, not negative wear.
+double csvValue(double v, int decimals);
+/// A length in metres as the control-parameter CSVs print it: millimetres to four decimals.
+inline double csvMillimetres(double metres) { return csvValue(1e3 * metres, 4); }
+
 /// CSV rows "name,arc_mm,step_depth_mm,total_depth_mm" every 0.5 mm of the new profile's arc: the
 /// depth of `after` below `reference` along its normal (WearDepth.h), and that less the depth of
 /// `before` (the profile of the previous saved step). Arcs where either depth is not defined are

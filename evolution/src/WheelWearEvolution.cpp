@@ -35,6 +35,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using detail::buildOnce;
+using detail::csvMillimetres;
 using detail::depthFile;
 using detail::firstAlike;
 using detail::kParametersFile;
@@ -341,9 +342,10 @@ struct Evolution {
         char b[256];
         for (std::size_t w = 0; w < p.size(); ++w) {
             std::snprintf(b, sizeof b, "%d,%.3f,%zu,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", step,
-                          step * project.wear.mileage * 1e-3, w / 2 + 1, sideName(w % 2), 1e3 * p[w].Sd, 1e3 * p[w].Sh,
-                          1e3 * p[w].qR, 1e3 * p[w].Tw.value_or(0.0), 1e3 * p[w].St, 1e3 * p[w].dSd.value_or(0.0),
-                          1e3 * p[w].dSt.value_or(0.0));
+                          step * project.wear.mileage * 1e-3, w / 2 + 1, sideName(w % 2), csvMillimetres(p[w].Sd),
+                          csvMillimetres(p[w].Sh), csvMillimetres(p[w].qR), csvMillimetres(p[w].Tw.value_or(0.0)),
+                          csvMillimetres(p[w].St), csvMillimetres(p[w].dSd.value_or(0.0)),
+                          csvMillimetres(p[w].dSt.value_or(0.0)));
             rows += b;
         }
         files.appendCsv(rows);
