@@ -1,6 +1,6 @@
 # railwear_plugin: the Simbody adapters (wheel-rail force element, track follower, inertial
-# rails, wear recording, linearised modes, spin inertia scaling, the 6 × 6 inverse for Simbody). Includes Simbody headers, so it is compiled with -UNDEBUG
-# (cmake/RailWearTargets.cmake).
+# rails, wear recording, linearised modes, spin inertia scaling, the 6 × 6 inverse for
+# Simbody). Includes Simbody headers, so it is compiled with -UNDEBUG (cmake/RailWearTargets.cmake).
 railwear_add_library(railwear_plugin plugin
   src/ContactReporter.cpp
   src/InertialRails.cpp
