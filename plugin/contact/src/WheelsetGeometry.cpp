@@ -69,11 +69,21 @@ double SeparationView::upper() const {
 
 namespace {
 
-// Adds source s's weighted, linearly interpolated sample at η to out.
-[[gnu::always_inline]] inline void addSample(const SeparationView::Source& s, double inverseStep, double eta, SeparationNode& out) {
+// Where η falls in source s: the node k below it and the fraction f to node k + 1 (clamped to
+// the source's range).
+struct Interval {
+    int k;
+    double f;
+};
+[[gnu::always_inline]] inline Interval interval(const SeparationView::Source& s, double inverseStep, double eta) {
     const double u = std::clamp((eta + s.shift - s.origin) * inverseStep, 0.0, s.count - 1.0);
     const int k = std::min(static_cast<int>(u), s.count - 2);
-    const double f = u - k;
+    return {k, u - k};
+}
+
+// Adds source s's weighted, linearly interpolated sample at η to out.
+[[gnu::always_inline]] inline void addSample(const SeparationView::Source& s, double inverseStep, double eta, SeparationNode& out) {
+    const auto [k, f] = interval(s, inverseStep, eta);
     const SeparationNode &a = s.nodes[k], &b = s.nodes[k + 1];
     out.h += s.weight * (a.h + f * (b.h - a.h));
     out.radius += s.weight * (a.radius + f * (b.radius - a.radius));
@@ -99,9 +109,8 @@ double SeparationView::separation(double eta) const {
     double h = 0.0;
     for (int i = 0; i < count_; ++i) {
         const Source& s = sources_[i];
-        const double u = std::clamp((eta + s.shift - s.origin) * inverseStep_, 0.0, s.count - 1.0);
-        const int k = std::min(static_cast<int>(u), s.count - 2);
-        h += s.weight * (s.nodes[k].h + (u - k) * (s.nodes[k + 1].h - s.nodes[k].h));
+        const auto [k, f] = interval(s, inverseStep_, eta);
+        h += s.weight * (s.nodes[k].h + f * (s.nodes[k + 1].h - s.nodes[k].h));
     }
     return h;
 }
