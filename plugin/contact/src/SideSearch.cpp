@@ -98,31 +98,59 @@ Basin basinOf(const std::vector<double>& d, const ContactWorkspace& ws, int j) {
     return {ws.minima[j], lo, hi};
 }
 
-// Separation function of one contact point in its contact frame (η along the rail tangent in
-// the cross-section, ζ along the normal). Both surfaces are rastered onto the η grid, keeping
-// the lower envelope of the wheel and the upper of the rail. Returns the node count written
-// to `nodes` (0 if the basin is too small to sample).
+// A contact frame: its origin (the rail surface point) and direction (the contact angle).
+struct ContactFrame {
+    double lateral, vertical, cd, sd;
+};
+
+// The frame coordinates η (along the rail tangent in the cross-section) and ζ (along the
+// normal) of the points (y[i], z[i]), i < n, and the reciprocal η spans of the chords between
+// them: vectorised apart from the raster, which would wait on a division per chord.
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void frameCoordinates(
+    const ContactFrame f, const double* __restrict y, const double* __restrict z, std::size_t n,
+    double* __restrict eta, double* __restrict zeta, double* __restrict perEta) {
+    for (std::size_t i = 0; i < n; ++i) {
+        eta[i] = (y[i] - f.lateral) * f.cd + (z[i] - f.vertical) * f.sd;
+        zeta[i] = -(y[i] - f.lateral) * f.sd + (z[i] - f.vertical) * f.cd;
+    }
+    for (std::size_t i = 0; i + 1 < n; ++i) perEta[i] = 1.0 / (eta[i + 1] - eta[i]);
+}
+
+// Makes the scratch arrays hold at least n values (never shrinking them: a resize up fills).
+void atLeast(std::size_t n, std::vector<double>& a) {
+    if (a.size() < n) a.resize(n);
+}
+
+void toFrame(const ContactFrame& f, const double* y, const double* z, std::size_t n, FramedChords& out) {
+    for (auto* a : {&out.eta, &out.zeta, &out.perEta}) atLeast(n, *a);
+    frameCoordinates(f, y, z, n, out.eta.data(), out.zeta.data(), out.perEta.data());
+}
+
+// Separation function of one contact point in its contact frame. Both surfaces are rastered
+// onto the η grid, keeping the lower envelope of the wheel and the upper of the rail. Returns
+// the node count written to `nodes` (0 if the basin is too small to sample).
 int buildSeparation(const ContactPointGeometry& c, Basin basin, const WheelLocus& L,
                     const WheelSurface& wheel, const RailSurface& rail,
                     const WheelsetContactGeometry::Options& o, ContactWorkspace& ws,
                     SeparationNode* nodes, double& origin) {
-    const double sd = std::sin(c.contactAngle), cd = std::cos(c.contactAngle);
-    auto toEta = [&](double y, double z) { return (y - c.lateral) * cd + (z - c.vertical) * sd; };
-    auto toZeta = [&](double y, double z) { return -(y - c.lateral) * sd + (z - c.vertical) * cd; };
+    const double cd = std::cos(c.contactAngle);
+    const ContactFrame frame{c.lateral, c.vertical, cd, std::sin(c.contactAngle)};
     // Only wheel samples whose vertical separation can give a normal one below the limit.
     const double reach = (o.separationMax + 2.0 * o.separationStep) / std::max(cd, 0.2) + 0.5e-3;
     const double dMin = L.gap[basin.minimum];
     while (basin.low < basin.minimum && !(L.gap[basin.low] - dMin < reach)) ++basin.low;
     while (basin.high > basin.minimum && !(L.gap[basin.high] - dMin < reach)) --basin.high;
+    FramedChords& w = ws.wheelChords;
+    toFrame(frame, L.y.data() + basin.low, L.z.data() + basin.low, basin.high - basin.low + 1, w);
+    const double* gap = L.gap.data() + basin.low;
 
     double etaLo = kInf, etaHi = -kInf, yLo = kInf, yHi = -kInf;
-    for (int i = basin.low; i <= basin.high; ++i) {
-        if (!(L.gap[i] < kInf)) continue;
-        const double e = toEta(L.y[i], L.z[i]);
-        etaLo = std::min(etaLo, e);
-        etaHi = std::max(etaHi, e);
-        yLo = std::min(yLo, L.y[i]);
-        yHi = std::max(yHi, L.y[i]);
+    for (int i = 0; i <= basin.high - basin.low; ++i) {
+        if (!(gap[i] < kInf)) continue;
+        etaLo = std::min(etaLo, w.eta[i]);
+        etaHi = std::max(etaHi, w.eta[i]);
+        yLo = std::min(yLo, L.y[basin.low + i]);
+        yHi = std::max(yHi, L.y[basin.low + i]);
     }
     const double step = o.separationStep, inverseStep = 1.0 / step;
     const int half = o.separationMaxNodes / 2;
@@ -132,14 +160,15 @@ int buildSeparation(const ContactPointGeometry& c, Basin basin, const WheelLocus
     const int count = k1 - k0 + 1;
     ws.nodeWheel.assign(count, kInf);
     ws.nodeRail.assign(count, -kInf);
-    ws.nodeRadius.resize(count);
-    ws.nodeWheelArc.resize(count);
-    ws.nodeRailArc.resize(count);
-    auto raster = [&](double ea, double za, double eb, double zb, auto&& keep) {
+    // Read only where the envelopes were written.
+    for (auto* a : {&ws.nodeRadius, &ws.nodeWheelArc, &ws.nodeRailArc}) atLeast(count, *a);
+    // The grid nodes on chord i of `ch`, each with the chord's ζ and its fraction there.
+    auto raster = [&](const FramedChords& ch, int i, auto&& keep) {
+        const double ea = ch.eta[i], eb = ch.eta[i + 1], za = ch.zeta[i], zb = ch.zeta[i + 1];
         const double lo = std::min(ea, eb), hi = std::max(ea, eb);
         const int a = std::max(k0, ceilInt(lo * inverseStep));
         const int b = std::min(k1, floorInt(hi * inverseStep));
-        const double perEta = hi > lo ? 1.0 / (eb - ea) : 0.0;
+        const double perEta = hi > lo ? ch.perEta[i] : 0.0;
         for (int k = a; k <= b; ++k) {
             const double f = (k * step - ea) * perEta;
             keep(k - k0, lerp(za, zb, f), f);
@@ -147,19 +176,16 @@ int buildSeparation(const ContactPointGeometry& c, Basin basin, const WheelLocus
     };
     const auto& samples = wheel.samples();
     const auto& arcs = wheel.arcs();
-    double ea = toEta(L.y[basin.low], L.z[basin.low]), za = toZeta(L.y[basin.low], L.z[basin.low]);
-    for (int i = basin.low; i < basin.high; ++i) {
-        const double eb = toEta(L.y[i + 1], L.z[i + 1]), zb = toZeta(L.y[i + 1], L.z[i + 1]);
-        if (L.gap[i] < kInf && L.gap[i + 1] < kInf)
-            raster(ea, za, eb, zb, [&](int k, double zeta, double f) {
-                if (zeta < ws.nodeWheel[k]) {
-                    ws.nodeWheel[k] = zeta;
-                    ws.nodeRadius[k] = lerp(samples[i].radius, samples[i + 1].radius, f);
-                    ws.nodeWheelArc[k] = lerp(arcs[i], arcs[i + 1], f);
-                }
-            });
-        ea = eb;
-        za = zb;
+    for (int i = 0; i < basin.high - basin.low; ++i) {
+        if (!(gap[i] < kInf && gap[i + 1] < kInf)) continue;
+        const int m = basin.low + i;
+        raster(w, i, [&](int k, double zeta, double f) {
+            if (zeta < ws.nodeWheel[k]) {
+                ws.nodeWheel[k] = zeta;
+                ws.nodeRadius[k] = lerp(samples[m].radius, samples[m + 1].radius, f);
+                ws.nodeWheelArc[k] = lerp(arcs[m], arcs[m + 1], f);
+            }
+        });
     }
     // Rail samples (uniform in arc, every other one: 0.1 mm chords deviate from the R13 gauge
     // corner by 0.1 µm) between the arcs under the wheel window, with margin for the turn of
@@ -174,19 +200,23 @@ int buildSeparation(const ContactPointGeometry& c, Basin basin, const WheelLocus
     const double margin = 1.5e-3;
     const int j0 = std::max(0, floorInt((std::min(sLo, sHi) - margin) * perArc));
     const int j1 = std::min(static_cast<int>(rs.size()) - 1, ceilInt((std::max(sLo, sHi) + margin) * perArc));
-    double ra = toEta(rs[j0].y, rs[j0].z), qa = toZeta(rs[j0].y, rs[j0].z);
-    for (int j = j0; j < j1; j += stride) {
-        const auto &a = rs[j], &b = rs[std::min(j + stride, j1)];
-        const double rb = toEta(b.y, b.z), qb = toZeta(b.y, b.z);
-        raster(ra, qa, rb, qb, [&](int k, double zeta, double f) {
+    const int points = (j1 - j0 + stride - 1) / stride + 1;  // j0, j0 + stride, ..., j1
+    for (auto* a : {&ws.railY, &ws.railZ, &ws.railS}) atLeast(points, *a);
+    for (int i = 0; i < points; ++i) {
+        const RailSurface::Sample& sample = rs[std::min(j0 + i * stride, j1)];
+        ws.railY[i] = sample.y;
+        ws.railZ[i] = sample.z;
+        ws.railS[i] = sample.s;
+    }
+    FramedChords& r = ws.railChords;
+    toFrame(frame, ws.railY.data(), ws.railZ.data(), points, r);
+    for (int i = 0; i + 1 < points; ++i)
+        raster(r, i, [&](int k, double zeta, double f) {
             if (zeta > ws.nodeRail[k]) {
                 ws.nodeRail[k] = zeta;
-                ws.nodeRailArc[k] = lerp(a.s, b.s, f);
+                ws.nodeRailArc[k] = lerp(ws.railS[i], ws.railS[i + 1], f);
             }
         });
-        ra = rb;
-        qa = qb;
-    }
     // Keep the run around the minimum where the separation stays below separationMax.
     for (int k = 0; k < count; ++k) {
         const bool both = ws.nodeWheel[k] < kInf && ws.nodeRail[k] > -kInf;
@@ -276,6 +306,22 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void locusPo
     }
 }
 
+// locusPoints() at zero yaw, where every sample's normal lies in the cross-section (θ = 0): the
+// same values without its division and square root, half its time (the zero-yaw row is half of
+// a tangent track's contact table).
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void uprightLocusPoints(
+    const WheelSurface::Sample* __restrict w, std::size_t first, std::size_t last,
+    const LocusFrame f, double* __restrict x, double* __restrict y, double* __restrict z,
+    double* __restrict gap) {
+    for (std::size_t i = first; i < last; ++i) {
+        const double py = w[i].axial, pz = -w[i].radius;
+        x[i] = 0.0;
+        y[i] = f.y + f.r22 * py + f.r23 * pz;
+        z[i] = f.z + f.r32 * py + f.r33 * pz;
+        gap[i] = 0.0;
+    }
+}
+
 // The vertical gaps of the locus points: +inf where the rail has no surface under one, or where
 // locusPoints found none (restrict and cloned for the gathers of AVX2 and AVX-512).
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void locusGaps(
@@ -302,7 +348,8 @@ int computeLocus(const WheelSurface& wheel, const RailSurface& rail, const SideP
     const double cr = std::cos(p.roll), sr = std::sin(p.roll);
     const double rho = std::hypot(cy, sy * sr);
     const LocusFrame f{cy, -sy * cr, sy * sr, sy, cy * cr, -cy * sr, sr, cr, p.y, p.z, sy * cr, rho, cy / rho, -sy * sr / rho};
-    locusPoints(wheel.samples().data(), first, last, f, L.x.data(), L.y.data(), L.z.data(), L.gap.data());
+    (p.yaw == 0.0 ? uprightLocusPoints : locusPoints)(wheel.samples().data(), first, last, f, L.x.data(), L.y.data(),
+                                                     L.z.data(), L.gap.data());
     locusGaps(rail.heightGrid(), rail.heights(), first, last, L.y.data(), L.z.data(), L.gap.data());
     return lowest(L.gap.data(), first, last);
 }

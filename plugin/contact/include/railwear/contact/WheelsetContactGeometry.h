@@ -18,11 +18,18 @@ struct WheelLocus {
     std::vector<double> x, y, z, gap;
 };
 
+/// Points of a surface in a contact frame: their coordinates η, ζ, and 1/(η[i+1] − η[i]).
+struct FramedChords {
+    std::vector<double> eta, zeta, perEta;
+};
+
 /// Scratch arrays of one search; one per thread, reused to avoid allocation.
 struct ContactWorkspace {
     std::array<WheelLocus, 2> locus;
     std::vector<int> minima, barriers;
     std::vector<double> nodeWheel, nodeRail, nodeRadius, nodeWheelArc, nodeRailArc;
+    std::vector<double> railY, railZ, railS;  // the rail samples a separation function rasters
+    FramedChords wheelChords, railChords;
 };
 
 class WheelsetContactGeometry {
