@@ -96,12 +96,11 @@ WheelsetPose WheelsetContactGeometry::solveRigid(double y, double yaw, std::opti
         for (int i = 0; i < 2; ++i) {
             const auto& d = ws.locus[i].gap;
             const double lowest = i == 0 ? lowestLeft : lowestRight;
-            std::size_t first = d.size(), last = 0;
-            for (std::size_t k = 0; k < d.size(); ++k)
-                if (d[k] < lowest + 3e-3) {
-                    first = std::min(first, k);
-                    last = k + 1;
-                }
+            // From each end to the first sample within: the window lies inside.
+            auto within = [&](std::size_t k) { return d[k] < lowest + 3e-3; };
+            std::size_t first = 0, last = d.size();
+            while (first < last && !within(first)) ++first;
+            while (last > first && !within(last - 1)) --last;
             window[i] = {first > 0 ? first - 1 : 0, std::min(d.size(), last + 1)};
         }
     };
