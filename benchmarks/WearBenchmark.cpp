@@ -1,6 +1,6 @@
 // Wear accumulation and profile update: booking one 20 × 20 patch into a histogram, smoothing
 // a wheel's histogram and moving the profile, and rebuilding the wheelset's contact table with
-// the new profiles (the work between two wear steps).
+// the new profiles (the work between two wear steps), also the sample project's own tables.
 
 #include <benchmark/benchmark.h>
 
@@ -10,6 +10,7 @@
 #include "railwear/contact/FastSim.h"
 #include "railwear/contact/KikPiotrowski.h"
 #include "railwear/contact/StandardProfiles.h"
+#include "railwear/track/WheelsetTrackContact.h"
 #include "railwear/wear/ProfileWear.h"
 
 using namespace railwear;
@@ -63,8 +64,27 @@ void RebuildContactTable(benchmark::State& state) {
     }
 }
 
+// The sample project's contact tables (GOST 10791-2011 wheels on R65 at 1:20, 1520 mm, the
+// dynamics' table options) rebuilt after a wear step as its runs need them (the full sample's
+// rebuilds, counted): a tangent table, yaw rows 0-1 from -6 to +6 mm, and a curve table, yaw
+// rows 0-2 from -4 to +20 mm (flanging in R350), three quarters of the update's node builds.
+void RebuildSampleTable(benchmark::State& state) {
+    const Profile wheel = makeGostWagonWheel(), rail = makeR65();
+    WheelsetContactGeometry g(wheel, wheel, rail, rail, {1.440, 0.070, 0.475}, {1.520, 0.013, 1.0 / 20});
+    ContactTable table(g, WheelsetTrackContact::defaultTableOptions());
+    const bool curve = state.range(0) != 0;
+    const std::vector<double> yaws = curve ? std::vector<double>{0.003, 0.008} : std::vector<double>{0.003};
+    const double low = curve ? -4e-3 : -6e-3, high = curve ? 19e-3 : 6e-3;
+    for (auto _ : state) {
+        for (double yaw : yaws)
+            for (double y : {low, high}) table.prepare(g, {y, 0.0, 0.0, yaw}, 0.475);
+        table.rebuild(g);
+    }
+}
+
 }  // namespace
 
 BENCHMARK(BookOnePatch)->Unit(benchmark::kMicrosecond);
 BENCHMARK(SmoothAndMoveWheelProfile)->Unit(benchmark::kMillisecond);
 BENCHMARK(RebuildContactTable)->Arg(0)->Arg(1)->ArgName("allYawRows")->Unit(benchmark::kMillisecond);
+BENCHMARK(RebuildSampleTable)->Arg(0)->Arg(1)->ArgName("curve")->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -35,7 +35,10 @@ int lowest(const double* __restrict d, std::size_t first, std::size_t last) {
     double value = std::min(std::min(lane[0], lane[1]), std::min(lane[2], lane[3]));
     for (; i < last; ++i) value = d[i] < value ? d[i] : value;
     if (!(value < kInf)) return -1;
-    for (i = first; d[i] != value;) ++i;
+    // Its first place, four samples a test.
+    for (i = first; i + 4 <= last && !(d[i] == value || d[i + 1] == value || d[i + 2] == value || d[i + 3] == value);)
+        i += 4;
+    while (d[i] != value) ++i;
     return static_cast<int>(i);
 }
 
