@@ -349,7 +349,7 @@ TEST(ContactTable, RowsAreBuiltOutwardsAsFarAsLookUpsRead) {
     // is built throws (the table's ends: WheelsetTrackContact.AWheelAtTheEndOfTheTableIsClimbing).
     Fixture& f = fixture();
     const WheelsetContactGeometry g = leftTreadWorn(0.2e-3);
-    const ContactTable::Options o{30e-3, 601, {0.0, 0.005, 0.010}, 3e-3};  // 0.1 mm, segments of 2 mm
+    const ContactTable::Options o{30e-3, 601, {0.0, 0.005, 0.010}, 3e-3};  // 0.1 mm, segments of 1 mm
     const ContactTable whole(g, o);
     ContactTable t(f.geometry, o);
     t.prepare(f.geometry, {5e-3, 0.0, 0.0, 0.0}, 0.46);

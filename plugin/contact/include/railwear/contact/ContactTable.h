@@ -107,7 +107,7 @@ public:
     const Options& options() const { return options_; }
 
     /// Nodes of a row's lateral segment, and of each side of its centre segment.
-    static constexpr int kSegmentNodes = 20;
+    static constexpr int kSegmentNodes = 10;
     /// prepare() builds this far beyond the lateral positions a look-up reads [m].
     static constexpr double kReadMargin = 1e-3;
 
