@@ -127,6 +127,37 @@ TEST(ContactGeometry, YawMovesTheContactAheadOfTheAxle) {
     EXPECT_LT(t.point[0].longitudinal, 0.0) << "left wheel trails when the wheelset turns left";
 }
 
+TEST(ContactGeometry, ZeroYawSearchIsTheLimitOfTheYawedOne) {
+    // At zero yaw the locus takes a shorter path (no turn of the normal into the cross-section to
+    // solve for); a yaw of 1e-12 rad takes the general one and moves no point by more than
+    // rounding: the rigid pose, the points and their separation functions agree, tread and flange.
+    const Profile w = makeS1002(), r = make60E1();
+    const WheelsetContactGeometry g(w, w, r, r, {1.360, 0.070, 0.46}, {1.435, 0.014, 1.0 / 40});
+    ContactWorkspace ws;
+    WheelsetContact upright, yawed;
+    for (double y : {-4e-3, 0.0, 2.7e-3, 6.9e-3}) {
+        const WheelsetPose a = g.solveRigid(y, 0.0, std::nullopt, ws), b = g.solveRigid(y, 1e-12, std::nullopt, ws);
+        EXPECT_NEAR(a.z, b.z, 1e-12) << "y " << y;
+        EXPECT_NEAR(a.roll, b.roll, 1e-12) << "y " << y;
+        g.evaluate(a, upright, ws);
+        g.evaluate({a.y, a.z, a.roll, 1e-12}, yawed, ws);
+        for (int s = 0; s < 2; ++s) {
+            const SideContact &p = upright.sides[s], &q = yawed.sides[s];
+            ASSERT_EQ(p.count, q.count) << "y " << y;
+            for (int k = 0; k < p.count; ++k) {
+                const ContactPointGeometry &u = p.points[k].geometry, &v = q.points[k].geometry;
+                EXPECT_NEAR(u.gap, v.gap, 1e-12);
+                EXPECT_NEAR(u.contactAngle, v.contactAngle, 1e-9);
+                EXPECT_NEAR(u.lateral, v.lateral, 1e-12);
+                EXPECT_NEAR(u.rollingRadius, v.rollingRadius, 1e-12);
+                EXPECT_NEAR(u.longitudinal, v.longitudinal, 1e-9);
+                for (double eta : {-2e-3, 0.0, 1.5e-3})
+                    EXPECT_NEAR(p.points[k].separation.separation(eta), q.points[k].separation.separation(eta), 1e-12);
+            }
+        }
+    }
+}
+
 namespace {
 
 struct ContactCase {
