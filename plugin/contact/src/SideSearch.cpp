@@ -204,12 +204,11 @@ int buildSeparation(const ContactPointGeometry& c, Basin basin, const WheelLocus
     const int j0 = std::max(0, floorInt((std::min(sLo, sHi) - margin) * perArc));
     const int j1 = std::min(static_cast<int>(rs.size()) - 1, ceilInt((std::max(sLo, sHi) + margin) * perArc));
     const int points = (j1 - j0 + stride - 1) / stride + 1;  // j0, j0 + stride, ..., j1
-    for (auto* a : {&ws.railY, &ws.railZ, &ws.railS}) atLeast(points, *a);
+    auto point = [&](int i) -> const RailSurface::Sample& { return rs[std::min(j0 + i * stride, j1)]; };
+    for (auto* a : {&ws.railY, &ws.railZ}) atLeast(points, *a);
     for (int i = 0; i < points; ++i) {
-        const RailSurface::Sample& sample = rs[std::min(j0 + i * stride, j1)];
-        ws.railY[i] = sample.y;
-        ws.railZ[i] = sample.z;
-        ws.railS[i] = sample.s;
+        ws.railY[i] = point(i).y;
+        ws.railZ[i] = point(i).z;
     }
     FramedChords& r = ws.railChords;
     toFrame(frame, ws.railY.data(), ws.railZ.data(), points, r);
@@ -217,7 +216,7 @@ int buildSeparation(const ContactPointGeometry& c, Basin basin, const WheelLocus
         raster(r, i, [&](int k, double zeta, double f) {
             if (zeta > ws.nodeRail[k]) {
                 ws.nodeRail[k] = zeta;
-                ws.nodeRailArc[k] = lerp(ws.railS[i], ws.railS[i + 1], f);
+                ws.nodeRailArc[k] = lerp(point(i).s, point(i + 1).s, f);
             }
         });
     // Keep the run around the minimum where the separation stays below separationMax.

@@ -28,7 +28,7 @@ struct ContactWorkspace {
     std::array<WheelLocus, 2> locus;
     std::vector<int> minima, barriers;
     std::vector<double> nodeWheel, nodeRail, nodeRadius, nodeWheelArc, nodeRailArc;
-    std::vector<double> railY, railZ, railS;  // the rail samples a separation function rasters
+    std::vector<double> railY, railZ;  // the rail samples a separation function rasters
     FramedChords wheelChords, railChords;
 };
 
