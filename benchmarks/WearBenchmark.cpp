@@ -1,6 +1,7 @@
 // Wear accumulation and profile update: booking one 20 × 20 patch into a histogram, smoothing
-// a wheel's histogram and moving the profile, and rebuilding the wheelset's contact table with
-// the new profiles (the work between two wear steps), also the sample project's own tables.
+// a wheel's histogram and moving the profile, the wear a contact table carries instead of a
+// rebuild, and rebuilding the wheelset's contact table with the new profiles (the work between
+// two wear steps), also the sample project's own tables.
 
 #include <benchmark/benchmark.h>
 
@@ -45,6 +46,14 @@ void SmoothAndMoveWheelProfile(benchmark::State& state) {
     }
 }
 
+// The wear a contact table carries instead of a rebuild: the depth between the tabled and
+// the worn profile every 0.5 mm of its arc.
+void UntabledWearOfAWheel(benchmark::State& state) {
+    const Profile wheel = makeS1002();
+    const Profile worn = wearWheelProfile(wheel, WearDistribution(treadAndFlange(wheel)), 0.46).profile;
+    for (auto _ : state) benchmark::DoNotOptimize(UntabledWear(wheel, worn));
+}
+
 // A rebuild after the runs needed the first two yaw rows within ±8 mm (a wheelset on tangent
 // track), or every row whole.
 void RebuildContactTable(benchmark::State& state) {
@@ -86,5 +95,6 @@ void RebuildSampleTable(benchmark::State& state) {
 
 BENCHMARK(BookOnePatch)->Unit(benchmark::kMicrosecond);
 BENCHMARK(SmoothAndMoveWheelProfile)->Unit(benchmark::kMillisecond);
+BENCHMARK(UntabledWearOfAWheel)->Unit(benchmark::kMicrosecond);
 BENCHMARK(RebuildContactTable)->Arg(0)->Arg(1)->ArgName("allYawRows")->Unit(benchmark::kMillisecond);
 BENCHMARK(RebuildSampleTable)->Arg(0)->Arg(1)->ArgName("curve")->Unit(benchmark::kMillisecond)->UseRealTime();

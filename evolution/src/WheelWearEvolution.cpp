@@ -158,6 +158,25 @@ struct Evolution {
             });
         for (auto& c : contacts)
             for (int k = 0; k < wheelsets; ++k) c[k] = c[tableOwner(k)];
+        followWear();
+    }
+
+    // The tables carry the wheels' wear since they were built to first order (UntabledWear.h):
+    // computed once for wheels that the symmetries made alike. The runs go on without a restart:
+    // the first stage of each one's next step reuses the last derivative, from the step before's
+    // wear (a depth of 0.4–1 µm a step in the full sample), as its later stages see the new.
+    void followWear() {
+        std::vector<UntabledWear> wear(current.size());
+        const auto like = firstAlike(current.size(), [&](std::size_t m, std::size_t n) {
+            return sameProfile(tabled[m], tabled[n]) && sameProfile(current[m], current[n]);
+        });
+        buildOnce(
+            like,
+            [&](std::size_t w) {
+                if (!sameProfile(tabled[w], current[w])) wear[w] = UntabledWear(tabled[w], current[w]);
+            },
+            [&](std::size_t w, std::size_t from) { wear[w] = wear[from]; });
+        for (const auto& [i, k] : ownTables()) contacts[i][k]->setUntabledWear(wear[2 * k], wear[2 * k + 1]);
     }
     WheelsetTrackContact* contact(std::pair<std::size_t, int> job) const { return contacts[job.first][job.second].get(); }
 
@@ -303,7 +322,10 @@ struct Evolution {
         }
         current = std::move(next);
         drift += deepest;
-        if (drift <= project.wear.tableTolerance) return {deepest, false};
+        if (drift <= project.wear.tableTolerance) {
+            followWear();
+            return {deepest, false};
+        }
         tabled = current;
         drift = 0.0;
         const auto jobs = ownTables();

@@ -14,6 +14,7 @@ railwear_add_library(railwear_contact contact
   src/KalkerCoefficients.cpp
   src/KikPiotrowski.cpp
   src/StripKernel.cpp
+  src/UntabledWear.cpp
   src/CubicSpline.cpp
   src/Error.cpp
   src/GostWagonWheel.cpp

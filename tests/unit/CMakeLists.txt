@@ -4,6 +4,7 @@ railwear_add_test(test_profile_io SOURCES ProfileIOTest.cpp LIBRARIES RailWear::
 railwear_add_test(test_contact_geometry SOURCES ContactGeometryTest.cpp LIBRARIES RailWear::contact)
 railwear_add_test(test_contact_table SOURCES ContactTableTest.cpp LIBRARIES RailWear::contact)
 target_compile_definitions(test_contact_table PRIVATE RAILWEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+railwear_add_test(test_untabled_wear SOURCES UntabledWearTest.cpp LIBRARIES RailWear::contact)
 railwear_add_test(test_contact_mechanics SOURCES ContactMechanicsTest.cpp LIBRARIES RailWear::contact)
 railwear_add_test(test_contact_reference SOURCES ContactReferenceTest.cpp LIBRARIES RailWear::contact)
 railwear_add_test(test_no_allocation SOURCES NoAllocationTest.cpp LIBRARIES RailWear::contact)

@@ -53,6 +53,7 @@ ContactTable& ContactTable::operator=(const ContactTable& other) {
     separationStep_ = other.separationStep_;
     absentGap_ = other.absentGap_;
     segments_ = other.segments_;
+    wear_ = other.wear_;
     states_ = other.states_;
     // What a copy needs is what its own look-ups need (noteNeedsOf() hands it back): taken
     // over, the source's needs would come back to it from every copy at every rebuild.
@@ -103,6 +104,7 @@ void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
     lateralStep_ = 2.0 * options_.lateralRange / (options_.lateralNodes - 1);
     separationStep_ = geometry.options().separationStep;
     absentGap_ = geometry.options().candidateGapLimit;
+    wear_ = {};
     const std::size_t n = options_.yawNodes.size(), had = states_.size();
     rows_.resize(n);
     states_.resize(n);
@@ -556,6 +558,7 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
             if (id.weight < totalWeight)
                 g.gap = (id.weight * g.gap + (totalWeight - id.weight) * absentGap_) / totalWeight;
             g.contactAngle = blend(&ContactPointGeometry::contactAngle);
+            g.railAngleRate = blend(&ContactPointGeometry::railAngleRate);
             g.rollingRadius = blend(&ContactPointGeometry::rollingRadius);
             double x = 0.0;
             for (int m = 0; m < id.size; ++m)
@@ -573,6 +576,7 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
             cp.geometry = g;
             cp.separation.clear();
             cp.separation.setStep(separationStep_);
+            if (!wear_[s].empty()) cp.separation.setWear(&wear_[s]);
             for (int m = 0; m < id.size; ++m) {
                 const Member& mb = id.members[m];
                 if (mb.count < 2 || mb.weight == 0.0) continue;

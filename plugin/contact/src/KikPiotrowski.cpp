@@ -58,6 +58,11 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
     }
     if (oMax <= 0.0) return false;
     const double delta = oMax;
+    // The patch's normal is the rail's where the surfaces interpenetrate most: off the contact
+    // point where the pose is rolled from the rigid one, or the wheel has worn since the table.
+    const SeparationNode maximum = h.at(etaMax);
+    const ContactPointGeometry& g = point.geometry;
+    const double angle = g.contactAngle + g.railAngleRate * (maximum.railArc - g.railArc);
 
     // The run around the maximum where the virtual interpenetration is positive: stepped out
     // four nodes at a time, the crossing then found by regula falsi on the bracket.
@@ -93,11 +98,11 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
     };
     double across = parameters_.interpenetrationFactor, lengthScale = 1.0;
     double etaLo = edge(-1.0, (1.0 - across) * delta), etaHi = edge(1.0, (1.0 - across) * delta);
-    const double cosDelta = std::cos(point.geometry.contactAngle);
+    const double cosDelta = std::cos(angle);
     if (parameters_.scaling == KikPiotrowskiParameters::Scaling::HertzCalibrated) {
         // Effective curvatures: across, from the run of the current ε (ε·δ = B·(w/2)² for a
         // quadratic separation); along, the wheel's rolling circle seen along the normal.
-        const double along = cosDelta / (2.0 * h.at(etaMax).radius);
+        const double along = cosDelta / (2.0 * maximum.radius);
         for (int pass = 0; pass < 2; ++pass) {
             const double half = 0.5 * (etaHi - etaLo);
             if (!(half > 0.0)) break;
@@ -157,9 +162,8 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
     for (int j = 0; j < n; ++j) moment += patch.stripEta[j] * patch.stripHalfLength[j] * patch.stripHalfLength[j];
     const double etaCentre = moment / (d1 / (0.5 * pi * dEta));
     const SeparationNode centre = h.at(etaCentre);
-    const SeparationNode maximum = h.at(etaMax);
     patch.point = 0;
-    patch.contactAngle = point.geometry.contactAngle;
+    patch.contactAngle = angle;
     patch.referenceEta = etaCentre;
     patch.maximumEta = etaMax;
     patch.railArc = centre.railArc;

@@ -258,6 +258,9 @@ ContactPointGeometry pointGeometry(const WheelLocus& L, int minimum, const Wheel
     g.railVertical = rp.y();
     const Eigen::Vector2d t = rail.tangent(sr);
     g.contactAngle = std::atan2(t.y(), t.x());
+    // The arc runs towards the field side: on a convex crown the normal turns away from the
+    // track centre along it.
+    g.railAngleRate = -rail.profile().curvature(sr);
     g.wheelArc = lerp(wheel.arcs()[minimum], wheel.arcs()[j], f);
     const Eigen::Vector2d wp = wheel.profile().position(g.wheelArc);
     g.wheelLateral = wp.x();

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <utility>
 
 #include "railwear/contact/Error.h"
 #include "railwear/contact/HertzContact.h"
@@ -89,21 +90,24 @@ bool WheelRailContact::solveNormal(const ContactPoint& point, const Interpenetra
         return kikPiotrowski_.solve(point, overlap, rate, patch);
     // Hertz: curvatures from the contact geometry at the point. Across the patch the
     // separation grows as B·η²; along it, the wheel's rolling circle seen along the normal.
+    // The wheel's wear since its table was built takes the point back by its depth.
     const SeparationView& h = point.separation;
-    if (h.sourceCount() == 0 || overlap.atPoint <= 0.0) return false;
+    const auto [depth, radial] = h.wear() ? h.wear()->at(point.geometry.wheelArc) : std::pair(0.0, 0.0);
+    const double approach = overlap.atPoint - depth, radius = point.geometry.rollingRadius - radial;
+    if (h.sourceCount() == 0 || approach <= 0.0) return false;
     const double e = std::min({0.5e-3, -h.lower(), h.upper()});
     const double b = (h.at(e).h + h.at(-e).h - 2.0 * h.at(0.0).h) / (2.0 * e * e);
-    const double a = std::cos(point.geometry.contactAngle) / (2.0 * point.geometry.rollingRadius);
-    const HertzSolution s = hertzFromApproach(a, b, overlap.atPoint, model_.material);
+    const double a = std::cos(point.geometry.contactAngle) / (2.0 * radius);
+    const HertzSolution s = hertzFromApproach(a, b, approach, model_.material);
     const auto& kp = model_.kikPiotrowski;
     makeHertzPatch(s.a, s.b, s.normalForce, s.maxPressure, kp.minStrips, kp.elementsPerStrip, patch);
     patch.point = 0;
     patch.contactAngle = point.geometry.contactAngle;
     patch.railArc = point.geometry.railArc;
     patch.wheelArc = point.geometry.wheelArc;
-    patch.rollingRadius = point.geometry.rollingRadius;
-    patch.approach = overlap.atPoint;
-    patch.virtualPenetration = overlap.atPoint;
+    patch.rollingRadius = radius;
+    patch.approach = approach;
+    patch.virtualPenetration = approach;
     const double sinAngle = std::sin(patch.contactAngle);
     for (int j = 0; j < patch.strips; ++j) {
         const SeparationNode n = h.at(patch.stripEta[j]);
@@ -112,7 +116,7 @@ bool WheelRailContact::solveNormal(const ContactPoint& point, const Interpenetra
         // Hertz's half-spaces roll as the tangent plane: no conformal creepage.
         patch.stripRadius[j] = patch.rollingRadius - (patch.stripEta[j] - patch.referenceEta) * sinAngle;
     }
-    const double damping = kp.dampingRatio * 1.5 * s.normalForce / overlap.atPoint * rate;
+    const double damping = kp.dampingRatio * 1.5 * s.normalForce / approach * rate;
     patch.normalForce = std::max(0.0, s.normalForce + damping);
     patch.dampingPower = (patch.normalForce - s.normalForce) * rate;
     patch.pressureScale *= patch.normalForce / s.normalForce;
@@ -140,14 +144,15 @@ void WheelRailContact::solveSide(Side side, const WheelsetContact& state, const 
             contactKinematics(motion, side, atPoint, point.geometry.contactAngle).approachRate;
         if (!solveNormal(point, overlap, rate, patch)) continue;
         patch.point = k;
-        // Reference point: η0 along the tangent of the contact point.
-        const double d = point.geometry.contactAngle;
+        // Reference point: η0 along the tangent of the contact point; the patch frame's normal
+        // is the rail's at the patch (KikPiotrowski::solve).
+        const double d = point.geometry.contactAngle, angle = patch.contactAngle;
         patch.lateral += patch.referenceEta * std::cos(d);
         patch.vertical += patch.referenceEta * std::sin(d);
         const ContactKinematics kin =
-            contactKinematics(motion, side, referenceFromAxle(patch, pose), d);
+            contactKinematics(motion, side, referenceFromAxle(patch, pose), angle);
         setConformalCreepage(patch, motion, side);
-        fastSim_.solve(patch, prescribed ? *prescribed : kin.creepages, friction.at(d), kin.speed, out.detail);
+        fastSim_.solve(patch, prescribed ? *prescribed : kin.creepages, friction.at(angle), kin.speed, out.detail);
         ++out.count;
     }
 }

@@ -91,11 +91,19 @@ struct Interval {
     out.railArc += s.weight * (a.railArc + f * (b.railArc - a.railArc));
 }
 
+// The worn surface lies the depth further from the rail and nearer the axle.
+void addWear(const UntabledWear& wear, SeparationNode& node) {
+    const auto [depth, radial] = wear.at(node.wheelArc);
+    node.h += depth;
+    node.radius -= radial;
+}
+
 }  // namespace
 
 SeparationNode SeparationView::at(double eta) const {
     SeparationNode out{0.0, 0.0, 0.0, 0.0};
     for (int i = 0; i < count_; ++i) addSample(sources_[i], inverseStep_, eta, out);
+    if (wear_) addWear(*wear_, out);
     return out;
 }
 
@@ -103,9 +111,12 @@ void SeparationView::sampleCentres(double first, double spacing, int n, Separati
     for (int j = 0; j < n; ++j) out[j] = {0.0, 0.0, 0.0, 0.0};
     for (int i = 0; i < count_; ++i)
         for (int j = 0; j < n; ++j) addSample(sources_[i], inverseStep_, first + (j + 0.5) * spacing, out[j]);
+    if (wear_)
+        for (int j = 0; j < n; ++j) addWear(*wear_, out[j]);
 }
 
 double SeparationView::separation(double eta) const {
+    if (wear_) return at(eta).h;  // the wear is read at the blended wheel arc
     double h = 0.0;
     for (int i = 0; i < count_; ++i) {
         const Source& s = sources_[i];

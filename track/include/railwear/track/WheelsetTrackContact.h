@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "railwear/contact/ContactTable.h"
 #include "railwear/contact/WheelRailContact.h"
@@ -120,6 +121,12 @@ public:
     void setWheelProfile(Side side, const Profile& profile);
     /// Both wheels at once, one table rebuild.
     void setWheelProfiles(const Profile& left, const Profile& right);
+    /// The wheels have worn since the table was built (to `left` and `right` from the
+    /// geometry's profiles): the table carries the wear to first order until its next
+    /// rebuild (UntabledWear.h). Not while the table is in use.
+    void setUntabledWear(UntabledWear left, UntabledWear right) {
+        table_.setUntabledWear(std::move(left), std::move(right));
+    }
     void setRailProfile(Side side, const Profile& profile);
     /// Both rails at once, one table rebuild (mountings stay those of the track's rails).
     void setRailProfiles(const Profile& left, const Profile& right);

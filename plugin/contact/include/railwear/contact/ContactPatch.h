@@ -35,7 +35,7 @@ struct ContactPatch {
     // Where: side, contact point (index into its SideContact), frame and reference point.
     Side side = Side::Left;
     int point = 0;
-    double contactAngle = 0.0;   ///< δ of the patch frame [rad]
+    double contactAngle = 0.0;   ///< δ of the patch frame, the rail's at maximumEta [rad]
     double referenceEta = 0.0;   ///< η of the reference point, the centre of pressure [m]
     double maximumEta = 0.0;     ///< η of the point of maximum interpenetration [m]
     double lateral = 0.0, vertical = 0.0, longitudinal = 0.0;  ///< that point, side frame [m]

@@ -3,7 +3,8 @@
 /// Contact table: the rigid-contact geometry of a wheelset (WheelsetContactGeometry) computed
 /// once over a grid of lateral displacements y and yaw angles, so that a dynamics step looks
 /// contact data up instead of searching. It depends only on the profiles and is rebuilt when
-/// one of them changes (every wear step).
+/// one of them changes (every wear step), or carries a wheel's wear since its last rebuild to
+/// first order (setUntabledWear, UntabledWear.h).
 ///
 /// A rebuild recomputes at once the yaw rows that look-ups needed since the previous one (a
 /// wheelset on tangent track keeps within the first two), each as far out laterally as they
@@ -70,6 +71,11 @@ public:
     /// as they were needed (after construction: every row, whole), in parallel, each into its
     /// own storage; the rest when prepare() first needs it.
     void rebuild(const WheelsetContactGeometry& geometry);
+
+    /// The wheels' wear since the last rebuild, which look-ups then carry to first order
+    /// (UntabledWear.h) until the next rebuild clears it. Not while look-ups run: the contact
+    /// states they fill point at it.
+    void setUntabledWear(UntabledWear left, UntabledWear right) { wear_ = {std::move(left), std::move(right)}; }
 
     /// Builds what lookup(pose.y, pose.yaw) and lookupAligned(pose, radius) read where a
     /// rebuild left it for later — the yaw rows, and their nodes and the zero-yaw row's out to
@@ -230,6 +236,7 @@ private:
     double lateralStep_ = 0.0, separationStep_ = 0.0;
     double absentGap_ = 1e-3;  // the gap of a point where a node lacks it [m]
     std::array<int, 2> segments_{};  // outer lateral segments of a row's sides
+    std::array<UntabledWear, 2> wear_;  // of each side's wheel since the last rebuild
     // Mutable: prepare() builds rows that a rebuild left for later, under their RowState's lock.
     mutable std::vector<Row> rows_;
     mutable std::vector<RowState> states_;

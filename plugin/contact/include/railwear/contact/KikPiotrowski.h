@@ -13,6 +13,9 @@
 /// which makes the elastic displacement at (0, η0) equal to δ. D3's inner integral is
 /// 2√(a² + Y²)(K(k) − E(k)), k² = a²/(a² + Y²); its integral across a strip is tabulated once.
 /// Each contact point gives at most one patch: points are separate basins of the separation.
+/// The patch frame's contact angle δ_c is the rail's at η0: the point's δ turned by the rail's
+/// curvature over the rail arc from the point to η0, which is where a rolled pose or a wheel
+/// worn since its table (UntabledWear.h) moves the contact along the rail.
 
 #include "railwear/contact/ContactPatch.h"
 #include "railwear/contact/ContactParameters.h"

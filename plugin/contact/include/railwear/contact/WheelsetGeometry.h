@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "railwear/contact/Profile.h"
+#include "railwear/contact/UntabledWear.h"
 
 namespace railwear {
 
@@ -91,7 +92,8 @@ struct SeparationNode {
 };
 
 /// A separation function sampled at uniform η steps (a weighted blend of up to four sampled
-/// functions when it comes from a contact table).
+/// functions when it comes from a contact table), with the wheel's wear since the table was
+/// built added where it has some (UntabledWear.h).
 class SeparationView {
 public:
     struct Source {
@@ -101,8 +103,15 @@ public:
         double shift = 0.0;   ///< added to η before sampling this source
         double weight = 1.0;
     };
-    void clear() { count_ = 0; }
+    void clear() {
+        count_ = 0;
+        wear_ = nullptr;
+    }
     void add(const Source& s) { sources_[count_++] = s; }
+    /// Wear to add to the separation and take off the radius, at the samples' wheel arcs;
+    /// null for none. It must outlive the view (a table's does until its next rebuild).
+    void setWear(const UntabledWear* wear) { wear_ = wear; }
+    const UntabledWear* wear() const { return wear_; }
     void setStep(double step) {
         step_ = step;
         inverseStep_ = 1.0 / step;
@@ -124,6 +133,7 @@ public:
 private:
     std::array<Source, 4> sources_{};
     int count_ = 0;
+    const UntabledWear* wear_ = nullptr;
     double step_ = 1e-4, inverseStep_ = 1e4;
 };
 
@@ -131,6 +141,7 @@ private:
 struct ContactPointGeometry {
     double gap = 0.0;            ///< vertical separation at this point [m]; < 0: interpenetration
     double contactAngle = 0.0;   ///< δ [rad]
+    double railAngleRate = 0.0;  ///< dδ/ds along the rail arc at the point [rad/m]
     double rollingRadius = 0.0;  ///< [m]
     double longitudinal = 0.0;   ///< x of the contact point relative to the axle centre [m]
     double lateral = 0.0;        ///< y of the rail surface point in the side frame [m]
