@@ -11,7 +11,8 @@
      Full setting: 10 iterations x 2000 wear steps x 10 km = 200,000 km. The quick setting (the
      default of railwear wheel-wear) runs one iteration of 6 steps of 500 km on the first
      40 m of each wear section: about a minute, the same model (steps of 500 km keep the
-     largest depth of a step near 0.1 mm). -->
+     largest depth of a step near 0.1 mm). The contact tables are rebuilt once the wheels have
+     worn 20 um since their last build and carry the wear in between (table-tolerance, README). -->
 <railwear-wheel-wear name="18-100 wheel wear (manual 16.1.2)">
   <vehicle file="../vehicles/freight-18-100.xml"/>
   <contact youngs-modulus="2.1e11 Pa" poisson-ratio="0.27" strip-width="5 mm" min-strips="20" elements="20"
@@ -38,7 +39,7 @@
     <speed value="50 km/h" weight="1"/>
   </configuration>
   <wear iterations="10" steps="2000" mileage="10 km" interval="1 mm" symmetric-wheelsets="true"
-        symmetric-wheels="true" interrupt-on-degeneration="false" table-tolerance="0.005 mm" model="archard">
+        symmetric-wheels="true" interrupt-on-degeneration="false" table-tolerance="0.02 mm" model="archard">
     <parameter name="k-V" value="1.83e-13"/>
   </wear>
   <quick iterations="1" steps="6" mileage="500 km" wear-length="40 m" save-every="1"/>
