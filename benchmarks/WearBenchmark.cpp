@@ -37,6 +37,11 @@ WearHistogram treadAndFlange(const Profile& wheel) {
     return h;
 }
 
+// The wheel after one wear step of treadAndFlange's wear.
+Profile wornOnce(const Profile& wheel) {
+    return wearWheelProfile(wheel, WearDistribution(treadAndFlange(wheel)), 0.46).profile;
+}
+
 void SmoothAndMoveWheelProfile(benchmark::State& state) {
     const Profile wheel = makeS1002();
     const WearHistogram h = treadAndFlange(wheel);
@@ -50,7 +55,7 @@ void SmoothAndMoveWheelProfile(benchmark::State& state) {
 // the worn profile every 0.5 mm of its arc.
 void UntabledWearOfAWheel(benchmark::State& state) {
     const Profile wheel = makeS1002();
-    const Profile worn = wearWheelProfile(wheel, WearDistribution(treadAndFlange(wheel)), 0.46).profile;
+    const Profile worn = wornOnce(wheel);
     for (auto _ : state) benchmark::DoNotOptimize(UntabledWear(wheel, worn));
 }
 
@@ -60,7 +65,7 @@ void RebuildContactTable(benchmark::State& state) {
     const Profile wheel = makeS1002(), rail = make60E1();
     WheelsetContactGeometry g(wheel, wheel, rail, rail, {1.360, 0.070, 0.46}, {1.435, 0.014, 1.0 / 40});
     ContactTable table(g, {15e-3, 301, {0.0, 0.005, 0.010, 0.020, 0.040}, 3e-3});
-    const Profile worn = wearWheelProfile(wheel, WearDistribution(treadAndFlange(wheel)), 0.46).profile;
+    const Profile worn = wornOnce(wheel);
     const bool all = state.range(0) != 0;
     const std::vector<double> yaws = all ? std::vector<double>{0.003, 0.015, 0.030} : std::vector<double>{0.003};
     const double reach = all ? 15e-3 : 8e-3;
