@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <utility>
 
 #include "railwear/contact/Error.h"
 #include "railwear/contact/HertzContact.h"
@@ -92,7 +91,7 @@ bool WheelRailContact::solveNormal(const ContactPoint& point, const Interpenetra
     // separation grows as B·η²; along it, the wheel's rolling circle seen along the normal.
     // The wheel's wear since its table was built takes the point back by its depth.
     const SeparationView& h = point.separation;
-    const auto [depth, radial] = h.wear() ? h.wear()->at(point.geometry.wheelArc) : std::pair(0.0, 0.0);
+    const auto [depth, radial] = h.wearAt(point.geometry.wheelArc);
     const double approach = overlap.atPoint - depth, radius = point.geometry.rollingRadius - radial;
     if (h.sourceCount() == 0 || approach <= 0.0) return false;
     const double e = std::min({0.5e-3, -h.lower(), h.upper()});

@@ -24,6 +24,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "railwear/contact/Profile.h"
@@ -111,7 +112,8 @@ public:
     /// Wear to add to the separation and take off the radius, at the samples' wheel arcs;
     /// null for none. It must outlive the view (a table's does until its next rebuild).
     void setWear(const UntabledWear* wear) { wear_ = wear; }
-    const UntabledWear* wear() const { return wear_; }
+    /// That wear's depth and radius decrease at wheel arc s [m]; zero for none.
+    std::pair<double, double> wearAt(double s) const { return wear_ ? wear_->at(s) : std::pair(0.0, 0.0); }
     void setStep(double step) {
         step_ = step;
         inverseStep_ = 1.0 / step;
