@@ -343,3 +343,53 @@ TEST(WheelsetTrackContact, SectionsLayingTheSameRailsShareOneTable) {
     EXPECT_FALSE(onOther.sharesRailsWith(onTangent));
     EXPECT_THROW(onOther.setWheelProfilesFrom(onTangent), Error);
 }
+
+TEST(WheelsetTrackContact, TheDefaultTableBlendsBetweenItsNodesLikeAnOnlineSearch) {
+    // GOST 10791 on R65 at 1:20 (the sample's), pressed 60 µm at poses between the table's nodes
+    // out to flange contact, at three yaws: the patches of the table's blended rigid state
+    // against those of the online search at the same pose. Seen: the frictional power
+    // (the wear's source) within 0.15 % on average, 0.7 % of the wheels more than 2 % off; with
+    // nodes every 0.1 mm instead of 0.05 mm, 0.36 % and 3.4 % (on worn wheels on a worn rail in
+    // the sample's R350 curve, 0.87 % and 7.6 % against 0.34 % and 2.7 %).
+    const Profile wheel = makeGostWagonWheel(), rail = makeR65();
+    const WheelsetContactGeometry geometry{wheel, wheel, rail, rail, {1.440, 0.070, 0.475}, {1.520, 0.013, 1.0 / 20}};
+    const ContactTable table{geometry, WheelsetTrackContact::defaultTableOptions()};
+    const WheelRailContact model{ContactModel{}};
+    const std::array<RailFriction, 2> friction{};
+    ContactWorkspace ws;
+    WheelsetContact online;
+    geometry.prepare(online);
+    double power = 0.0, error = 0.0;
+    int wheels = 0, off = 0;
+    for (double yaw : {0.0, -3e-3, -6e-3})
+        for (double y = -24e-3; y <= 24e-3; y += 0.2373e-3) {
+            WheelsetContact tabled;
+            ASSERT_TRUE(table.lookup(y, yaw, tabled));
+            WheelsetPose pose = tabled.pose;
+            pose.z -= 60e-6;
+            WheelsetMotion motion;
+            motion.velocity = {13.9, 0.0, 0.0};
+            motion.angularVelocity = {0.0, 13.9 / 0.475 * (1.0 - 1e-3), 0.0};
+            PatchSet a, b;
+            ASSERT_TRUE(table.lookupAligned(pose, 0.475, tabled));
+            model.solve(tabled, pose, motion, friction, a);
+            geometry.evaluate(pose, online, ws);
+            model.solve(online, pose, motion, friction, b);
+            for (Side side : {Side::Left, Side::Right}) {
+                auto sum = [&](const PatchSet& set) {
+                    double p = 0.0;
+                    for (int k = 0; k < set.count; ++k)
+                        if (set.patches[k].side == side) p += set.patches[k].frictionalPower;
+                    return p;
+                };
+                const double pa = sum(a), pb = sum(b);
+                ASSERT_GT(pb, 0.0) << "y " << y << " yaw " << yaw;
+                power += pb;
+                error += std::abs(pa - pb);
+                ++wheels;
+                if (std::abs(pa - pb) > 0.02 * pb) ++off;
+            }
+        }
+    EXPECT_LT(error / power, 0.0025) << "mean error of the frictional power";
+    EXPECT_LT(off, 0.015 * wheels) << off << " of " << wheels;
+}
