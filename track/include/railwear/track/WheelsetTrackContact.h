@@ -91,7 +91,7 @@ struct WheelsetLoads {
 
 class WheelsetTrackContact {
 public:
-    /// Contact table defaults for dynamics: ±30 mm every 0.05 mm, yaw up to 40 mrad.
+    /// Contact table defaults for dynamics: ±30 mm every 0.1 mm, yaw up to 40 mrad.
     static ContactTable::Options defaultTableOptions();
 
     /// Builds the contact geometry and table from the wheels and the track's rails. The track is
