@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "PatchSums.h"
 #include "railwear/contact/ContactTable.h"
 #include "railwear/contact/StandardProfiles.h"
 #include "railwear/contact/UntabledWear.h"
@@ -83,12 +84,7 @@ TEST(UntabledWear, TableCarriesItLikeARebuiltTable) {
             model.solve(state, pose, motion, friction, out[t]);
         }
         for (Side side : {Side::Left, Side::Right}) {
-            auto sum = [&](const PatchSet& set, double ContactPatch::*field) {
-                double total = 0.0;
-                for (int k = 0; k < set.count; ++k)
-                    if (set.patches[k].side == side) total += set.patches[k].*field;
-                return total;
-            };
+            auto sum = [&](const PatchSet& set, double ContactPatch::*field) { return test::sideSum(set, side, field); };
             const double n = sum(out[0], &ContactPatch::normalForce), fx = sum(out[0], &ContactPatch::forceX);
             const std::string at = std::string(toString(side)) + " y = " + std::to_string(y * 1e3) + " mm";
             const double fy = sum(out[0], &ContactPatch::forceEta);

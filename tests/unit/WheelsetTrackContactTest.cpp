@@ -11,6 +11,7 @@
 #include <fstream>
 #include <utility>
 
+#include "PatchSums.h"
 #include "TestData.h"
 #include "railwear/contact/Error.h"
 #include "railwear/contact/StandardProfiles.h"
@@ -356,6 +357,9 @@ TEST(WheelsetTrackContact, TheDefaultTableBlendsBetweenItsNodesNearAnOnlineSearc
     const ContactTable table{geometry, WheelsetTrackContact::defaultTableOptions()};
     const WheelRailContact model{ContactModel{}};
     const std::array<RailFriction, 2> friction{};
+    WheelsetMotion motion;  // 50 km/h, 0.1 % longitudinal creepage
+    motion.velocity = {13.9, 0.0, 0.0};
+    motion.angularVelocity = {0.0, 13.9 / 0.475 * (1.0 - 1e-3), 0.0};
     ContactWorkspace ws;
     WheelsetContact online;
     geometry.prepare(online);
@@ -367,22 +371,14 @@ TEST(WheelsetTrackContact, TheDefaultTableBlendsBetweenItsNodesNearAnOnlineSearc
             ASSERT_TRUE(table.lookup(y, yaw, tabled));
             WheelsetPose pose = tabled.pose;
             pose.z -= 60e-6;
-            WheelsetMotion motion;
-            motion.velocity = {13.9, 0.0, 0.0};
-            motion.angularVelocity = {0.0, 13.9 / 0.475 * (1.0 - 1e-3), 0.0};
             PatchSet a, b;
             ASSERT_TRUE(table.lookupAligned(pose, 0.475, tabled));
             model.solve(tabled, pose, motion, friction, a);
             geometry.evaluate(pose, online, ws);
             model.solve(online, pose, motion, friction, b);
             for (Side side : {Side::Left, Side::Right}) {
-                auto sum = [&](const PatchSet& set) {
-                    double p = 0.0;
-                    for (int k = 0; k < set.count; ++k)
-                        if (set.patches[k].side == side) p += set.patches[k].frictionalPower;
-                    return p;
-                };
-                const double pa = sum(a), pb = sum(b);
+                const double pa = test::sideSum(a, side, &ContactPatch::frictionalPower);
+                const double pb = test::sideSum(b, side, &ContactPatch::frictionalPower);
                 ASSERT_GT(pb, 0.0) << "y " << y << " yaw " << yaw;
                 power += pb;
                 error += std::abs(pa - pb);
