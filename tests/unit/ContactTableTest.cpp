@@ -386,8 +386,8 @@ TEST(ContactTable, RowsAreBuiltOutwardsAsFarAsLookUpsRead) {
 }
 
 // A table of two wheels worn as `file` (tests/data) against the synthetic worn R65 and an R65
-// on 1520 mm track, the dynamics' yaw levels.
-ContactTable wornWheelTable(const std::string& file, double lateralRange) {
+// on 1520 mm track, the dynamics' yaw levels, nodes `spacing` apart.
+ContactTable wornWheelTable(const std::string& file, double lateralRange, double spacing = 0.1e-3) {
     const std::string data = std::string(RAILWEAR_SOURCE_DIR) + "/tests/data/";
     const Profile worn = loadProfile(data + file, ProfileKind::Wheel);
     const Profile rail = loadProfile(data + "r65-synthetic-worn.prf", ProfileKind::Rail);
@@ -398,7 +398,7 @@ ContactTable wornWheelTable(const std::string& file, double lateralRange) {
     g.setWheelProfile(Side::Right, worn);
     ContactTable::Options o;
     o.lateralRange = lateralRange;
-    o.lateralNodes = static_cast<int>(std::lround(lateralRange / 0.1e-3)) * 2 + 1;
+    o.lateralNodes = static_cast<int>(std::lround(lateralRange / spacing)) * 2 + 1;
     o.yawNodes = {0.0, 0.005, 0.010, 0.020, 0.040};
     return ContactTable(g, o);
 }
@@ -424,3 +424,45 @@ TEST(ContactTable, AWornFlankKeepsTheRowsAtLargeYaw) {
         for (double y = -25e-3; y <= 25e-3; y += 1e-3) EXPECT_TRUE(table.lookup(y, yaw, c)) << "y " << y << " yaw " << yaw;
 }
 
+// The steepest slope d(gap)/dy of any point of the table's rigid states at zero yaw across
+// ±14.9 mm, sampled every 0.5 µm. Within a cell that keeps its number of points, a point is
+// followed to the next sample's point at its place on the rail whose gap differs least (points
+// of neighbouring basins come close and cross).
+double steepestGapSlope(const ContactTable& table, double spacing) {
+    constexpr double dy = 0.5e-6;
+    double steepest = 0.0;
+    WheelsetContact last, c;
+    for (int k = 0; k < 4 * 14900; ++k) {
+        const double y = -14.9e-3 + k * dy;
+        if (!table.lookup(y, 0.0, c)) return NAN;
+        const bool sameCell = k > 0 && std::floor((y + 15e-3) / spacing) == std::floor((y - dy + 15e-3) / spacing);
+        for (Side s : {Side::Left, Side::Right}) {
+            if (!sameCell || c.side(s).count != last.side(s).count) continue;
+            for (int p = 0; p < c.side(s).count; ++p) {
+                const ContactPointGeometry& now = c.side(s).points[p].geometry;
+                double change = HUGE_VAL;
+                for (int q = 0; q < last.side(s).count; ++q) {
+                    const ContactPointGeometry& before = last.side(s).points[q].geometry;
+                    if (std::abs(now.railArc - before.railArc) < 0.1e-3) change = std::min(change, std::abs(now.gap - before.gap));
+                }
+                if (change < HUGE_VAL) steepest = std::max(steepest, change / dy);
+            }
+        }
+        std::swap(last, c);
+    }
+    return steepest;
+}
+
+TEST(ContactTable, APointThatANodeLacksFadesInAtTheSameSlopeWhateverTheNodeSpacing) {
+    // Worn wheels on the synthetic worn R65: where a point is present at one node of a cell and
+    // not at the other, the table fades it in across the cell from kAbsentGapSteps spacings
+    // apart. That slope is a lateral stiffness of the table's own: from a fixed 1 mm it doubled
+    // at half the spacing (the steepest 10 at 0.1 mm, 20 at 0.05 mm), and a wagon that sat in
+    // such a cell on worn wheels derailed. Now 10 at either spacing (a touching point faded out).
+    for (double spacing : {0.1e-3, 0.05e-3}) {
+        const ContactTable table = wornWheelTable("gost10791-worn-20000km-coarse.prf", 15e-3, spacing);
+        const double slope = steepestGapSlope(table, spacing);
+        EXPECT_GT(slope, 7.0) << "nodes " << 1e3 * spacing << " mm apart: no point fades in";
+        EXPECT_LT(slope, 12.0) << "nodes " << 1e3 * spacing << " mm apart";
+    }
+}

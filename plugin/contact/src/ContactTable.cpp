@@ -103,7 +103,11 @@ std::optional<int> ContactTable::nodeAt(double y) const {
 void ContactTable::rebuild(const WheelsetContactGeometry& geometry) {
     lateralStep_ = 2.0 * options_.lateralRange / (options_.lateralNodes - 1);
     separationStep_ = geometry.options().separationStep;
-    absentGap_ = geometry.options().candidateGapLimit;
+    // A point that some nodes of a cell lack fades in across the cell from absentGap_: the
+    // fade's slope is a lateral stiffness of its own, which must not grow as the nodes close up
+    // (at 1 mm over 0.05 mm, twenty times the contact's, it derailed a wagon on worn wheels), so
+    // it is kAbsentGapSteps node spacings, as far as the search looks at most.
+    absentGap_ = std::min(geometry.options().candidateGapLimit, kAbsentGapSteps * lateralStep_);
     wear_ = {};
     const std::size_t n = options_.yawNodes.size(), had = states_.size();
     rows_.resize(n);
@@ -551,7 +555,7 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
                 return sum / id.weight;
             };
             // A point that some nodes lack (it appears, vanishes or merges between them) is
-            // taken there as far apart as the search looks (absentGap_): renormalised over the
+            // taken there as absentGap_ apart (see rebuild()): renormalised over the
             // nodes that have it, it would touch at full strength as soon as their weight is
             // above zero.
             g.gap = blend(&ContactPointGeometry::gap);

@@ -116,6 +116,10 @@ public:
     static constexpr int kSegmentNodes = 10;
     /// prepare() builds this far beyond the lateral positions a look-up reads [m].
     static constexpr double kReadMargin = 1e-3;
+    /// The gap, in node spacings, from which a point that some node of a cell lacks fades in:
+    /// 1 mm at the dynamics' 0.1 mm spacing, the fade with which the wheel-wear sample has run
+    /// to its end.
+    static constexpr double kAbsentGapSteps = 10.0;
 
 private:
     struct NodePoint {
