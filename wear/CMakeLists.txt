@@ -9,6 +9,7 @@ railwear_add_library(railwear_wear wear
   src/RailAlignment.cpp
   src/SpechtWear.cpp
   src/UsfdWear.cpp
+  src/WearBurstWatch.cpp
   src/WearDepth.cpp
   src/WearDistribution.cpp
   src/WearHistogram.cpp

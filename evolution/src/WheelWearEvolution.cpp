@@ -29,6 +29,7 @@
 #include "railwear/vehicles/VehicleFile.h"
 #include "railwear/wear/ControlParameters.h"
 #include "railwear/wear/ProfileWear.h"
+#include "railwear/wear/WearBurstWatch.h"
 
 namespace railwear {
 namespace {
@@ -61,6 +62,7 @@ struct Evolution {
     std::vector<Profile> reference, current;      // per wheel: wheelset k, side m at 2k + m
     std::vector<Profile> tabled;                  // per wheel: what the contact tables were built of
     double drift = 0.0;                           // Σ of the steps' largest depths since [m]
+    int burstCount = 0;                           // steps warned of as bursts of wear
     std::vector<double> radiusAtZero;             // per wheel
     std::vector<double> halfLength;               // per configuration: of the vehicle
     int wheelsets = 4;
@@ -261,15 +263,37 @@ struct Evolution {
         return b;
     }
 
+    // Eq. 16.11, 16.15: what a run's wear weighs in the step's wear: its configuration's and
+    // speed's weights and the mileage scaling.
+    double weightOf(std::size_t n) const {
+        const auto [i, j] = taskIndex[n];
+        const WearConfiguration& c = project.configurations[i];
+        return c.weight * c.speeds[j].weight * project.wear.mileage / stepLength(i);
+    }
+
+    // The run that booked the most weighted wear into any one bin of any wheel: where a burst
+    // of wear came from.
+    std::string heaviestRun() const {
+        std::size_t heaviest = 0;
+        double most = -1.0;
+        for (std::size_t n = 0; n < tasks.size(); ++n)
+            for (int k = 0; k < wheelsets; ++k)
+                for (Side side : {Side::Left, Side::Right})
+                    for (double v : tasks[n]->recorder(k).wheel(side).volumes())
+                        if (weightOf(n) * v > most) {
+                            most = weightOf(n) * v;
+                            heaviest = n;
+                        }
+        return tasks[heaviest]->name();
+    }
+
     // Eq. 16.11, 16.13–16.15: the weighted, scaled, symmetrised histogram of every wheel.
     std::vector<WearHistogram> combine() const {
         std::vector<WearHistogram> h;
         for (int k = 0; k < wheelsets; ++k)
             for (int m = 0; m < 2; ++m) h.emplace_back(current[2 * k + m].length(), project.wear.interval);
         for (std::size_t n = 0; n < tasks.size(); ++n) {  // fixed order: bit-identical for any thread count
-            const auto [i, j] = taskIndex[n];
-            const WearConfiguration& c = project.configurations[i];
-            const double weight = c.weight * c.speeds[j].weight * project.wear.mileage / stepLength(i);
+            const double weight = weightOf(n);
             // Booked on the tabled profiles, which lag the current ones by micrometres: stretched
             // onto the current arcs (once a profile's length crosses a bin boundary, the bin
             // counts differ; the full sample met that at 40,000 km).
@@ -503,6 +527,19 @@ struct Evolution {
         forEachTask([&](std::size_t n) { tasks[n]->restore(boundary[n]); });
     }
 
+    // A wear step far deeper than the steps before it goes into the profiles like any other;
+    // the log and the terminal say so, with the run it came from.
+    void warnOfBurst(int step, double depth, const WearBurstWatch::Burst& burst) {
+        char b[320];
+        std::snprintf(b, sizeof b,
+                      "warning: step %d wore %.4f mm deep, %.0f times the median of the steps before (%.4f mm), most "
+                      "of it from %s: check that run (a wheelset chattering or sliding where its contact jumps)\n",
+                      step, 1e3 * depth, burst.ratio, 1e3 * burst.median, heaviestRun().c_str());
+        log += b;
+        ++burstCount;
+        if (!options.quiet) std::fprintf(stderr, "\n%s", b);
+    }
+
     void progress(int global, int total, int iteration, const WheelControlParameters& p) const {
         if (options.quiet) return;
         std::fprintf(stderr, "\r%s step %d/%d it %d/%d %.0f km Sd %.2f Sh %.2f qR %.2f ",
@@ -535,6 +572,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
     }
     EvolutionResult result;
     result.stopReason = "done";
+    WearBurstWatch bursts;
     for (int it = firstIteration; it < project.wear.iterations; ++it) {
         if (!(midIteration && it == firstIteration)) {
             e.startIteration();
@@ -551,6 +589,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
             const std::vector<Profile> before = e.current;
             const auto [depth, rebuilt] = e.update(e.combine(), global + 1);
             ++global;
+            if (const auto burst = bursts.next(depth)) e.warnOfBurst(global, depth, *burst);
             const auto p = e.parameters();
             const bool last = global == total;
             const auto stop = e.finished(p);
@@ -585,6 +624,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
     }
     if (!options.quiet) std::fprintf(stderr, "\n");
     result.steps = global;
+    result.bursts = e.burstCount;
     result.mileage = global * project.wear.mileage;
     result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - e.started).count();
     e.log += "stopped: " + result.stopReason + "\n";

@@ -21,6 +21,7 @@ railwear_add_test(test_rail_alignment SOURCES RailAlignmentTest.cpp LIBRARIES Ra
 railwear_add_test(test_wear_models SOURCES WearModelsTest.cpp LIBRARIES RailWear::wear)
 railwear_add_test(test_profile_wear SOURCES ProfileWearTest.cpp LIBRARIES RailWear::wear)
 railwear_add_test(test_wear_depth SOURCES WearDepthTest.cpp LIBRARIES RailWear::wear)
+railwear_add_test(test_wear_burst_watch SOURCES WearBurstWatchTest.cpp LIBRARIES RailWear::wear)
 railwear_add_test(test_wear_recorder SIMBODY SOURCES WearRecorderTest.cpp LIBRARIES RailWear::plugin)
 railwear_add_test(test_friction_damper SIMBODY SOURCES FrictionDamperTest.cpp LIBRARIES RailWear::vehicles)
 railwear_add_test(test_suspension_elements SIMBODY SOURCES SuspensionElementTest.cpp LIBRARIES RailWear::vehicles)

@@ -42,6 +42,9 @@ struct EvolutionResult {
     double mileage = 0.0;     ///< [m]
     std::string stopReason;   ///< finish condition met, or "done"
     double wall = 0.0;        ///< [s]
+    /// Wear steps far deeper than the steps before them (WearBurstWatch.h), each warned of in
+    /// the run log with the run it came from.
+    int bursts = 0;
 };
 
 /// @throws Error for bad project data, a degenerated profile (when interrupting on it) or a run
