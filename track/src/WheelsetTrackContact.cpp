@@ -54,10 +54,11 @@ ContactTable::Options WheelsetTrackContact::defaultTableOptions() {
     // the whole widening off the inner rail's centred position — on 1520 mm track with 10 mm of
     // widening 10 + 10 mm with new wheels, and 9 mm more with flanges worn to Sd's limit.
     // Nodes every 0.1 mm. On worn wheels, where the contact runs fast across conformal treads
-    // and flanges, the blended rigid state puts the frictional power of 8 % of the poses more
-    // than 2 % off an online evaluation (0.87 % on average, up to 40 % on a flange; 0.34 % at
-    // 0.05 mm, but there the fade of partly present points, 1 mm over a cell, stiffened the
-    // sample's runs on worn wheels until one derailed at 43,000 km).
+    // and flanges, the blended rigid state puts the frictional power of 7 % of the poses more
+    // than 2 % off an online evaluation (0.9 % on average, up to 40 % on a flange; 0.34 % and
+    // 2.6 % at 0.05 mm). The denser nodes are not the default: with them the wheel-wear
+    // sample's full run wore its second wheelset's flank 2 mm deep in one 10 km step at
+    // 48,920 km (not traced; README, "Wheel wear").
     o.lateralRange = 30e-3;
     o.lateralNodes = 601;
     o.yawNodes = {0.0, 0.005, 0.010, 0.020, 0.040};
