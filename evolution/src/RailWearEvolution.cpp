@@ -69,6 +69,8 @@ struct Evolution {
     std::string log;
     detail::AppendedFiles files;
     double scale = 0.0;                       // c_scale (16.18)
+    std::vector<std::vector<WearHistogram>> booked;  // per experiment: its last iteration's rails' wear
+    int burstCount = 0;                       // iterations warned of as bursts of wear
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
     Evolution(const RailWearProject& p, const EvolutionOptions& o)
@@ -146,7 +148,7 @@ struct Evolution {
         if (saves(it)) records.rails = o.rcfRails, records.railSections = o.rcfSections, records.railInterval = kSampleInterval;
         if (savesVariables(it)) records.historyInterval = o.variablesInterval;
         const auto tables = contactTables();
-        std::vector<std::vector<WearHistogram>> booked(experiments.size());
+        booked.assign(experiments.size(), {});
         tbb::parallel_for(std::size_t(0), experiments.size(), [&](std::size_t n) {
             const Experiment& x = experiments[n];
             // One contact for the four wheelsets (same profiles), on the experiment's track.
@@ -191,6 +193,29 @@ struct Evolution {
             fs::create_directories(dir);
             writeFileAtomically((dir / (experimentSlug(n) + ".csv")).string(), history->take());
         }
+    }
+
+    // The experiment that booked the most weighted wear into any one bin of either rail in the
+    // last iteration: where a burst of wear came from.
+    std::string heaviestExperiment() const {
+        std::size_t heaviest = 0;
+        double most = -1.0;
+        for (std::size_t n = 0; n < experiments.size(); ++n)
+            for (const WearHistogram& h : booked[n])
+                for (double v : h.volumes())
+                    if (experiments[n].weight * v > most) {
+                        most = experiments[n].weight * v;
+                        heaviest = n;
+                    }
+        return experiments[heaviest].name;
+    }
+
+    void warnOfBurst(int iteration, double depth, const WearBurstWatch::Burst& burst) {
+        const std::string w = detail::burstWarning("iteration " + std::to_string(iteration), "iterations", depth,
+                                                   burst, heaviestExperiment());
+        log += w;
+        ++burstCount;
+        if (!options.quiet) std::fprintf(stderr, "\n%s", w.c_str());
     }
 
     // Eq. 16.21 for both rails; returns the largest depth.
@@ -326,12 +351,14 @@ RailWearResult runRailWear(const RailWearProject& project, const EvolutionOption
     RailWearResult result;
     result.stopReason = "done";
     result.iterations = first;
+    WearBurstWatch bursts;
     for (int it = first; it < project.wear.iterations; ++it) {
         const auto t0 = std::chrono::steady_clock::now();
         const auto h = e.runIteration(it + 1);
         const auto t1 = std::chrono::steady_clock::now();
         const std::vector<Profile> before = e.current;
         const double depth = e.update(h, it + 1);
+        if (const auto burst = bursts.next(depth)) e.warnOfBurst(it + 1, depth, *burst);
         char b[160];
         std::snprintf(b, sizeof b, "iteration %d: largest depth %.4f mm; runs %.2f s\n", it + 1, 1e3 * depth,
                       std::chrono::duration<double>(t1 - t0).count());
@@ -345,6 +372,7 @@ RailWearResult runRailWear(const RailWearProject& project, const EvolutionOption
     }
     if (!options.quiet) std::fprintf(stderr, "\n");
     result.tonnage = result.iterations * project.wear.tonnage;
+    result.bursts = e.burstCount;
     result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - e.started).count();
     e.log += "stopped: " + result.stopReason + "\n";
     e.files.appendLog(e.log);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "railwear/evolution/WheelWearEvolution.h"
+#include "railwear/wear/WearBurstWatch.h"
 
 namespace railwear::detail {
 
@@ -29,6 +30,18 @@ inline std::string progressBar(int done, int total, std::chrono::steady_clock::t
     char b[32];
     std::snprintf(b, sizeof b, " ETA %d:%02d", eta / 60, eta % 60);
     return "[" + std::string(filled, '#') + std::string(width - filled, ' ') + "]" + b;
+}
+
+/// The warning of a burst of wear, for the log and the terminal: `what` the step or iteration
+/// ("step 4892"), `those` what came before ("steps"), `source` the run that booked most of it.
+inline std::string burstWarning(const std::string& what, const char* those, double depth,
+                                const WearBurstWatch::Burst& burst, const std::string& source) {
+    char b[400];
+    std::snprintf(b, sizeof b,
+                  "warning: %s wore %.4f mm deep, %.0f times the median of the %s before (%.4f mm), most of it "
+                  "from %s: check that run (a wheelset chattering or sliding where its contact jumps)\n",
+                  what.c_str(), 1e3 * depth, burst.ratio, those, 1e3 * burst.median, source.c_str());
+    return b;
 }
 
 /// For every item n < count, the first m ≤ n that is `same` (m, n) among those that are their

@@ -29,7 +29,6 @@
 #include "railwear/vehicles/VehicleFile.h"
 #include "railwear/wear/ControlParameters.h"
 #include "railwear/wear/ProfileWear.h"
-#include "railwear/wear/WearBurstWatch.h"
 
 namespace railwear {
 namespace {
@@ -530,14 +529,10 @@ struct Evolution {
     // A wear step far deeper than the steps before it goes into the profiles like any other;
     // the log and the terminal say so, with the run it came from.
     void warnOfBurst(int step, double depth, const WearBurstWatch::Burst& burst) {
-        char b[320];
-        std::snprintf(b, sizeof b,
-                      "warning: step %d wore %.4f mm deep, %.0f times the median of the steps before (%.4f mm), most "
-                      "of it from %s: check that run (a wheelset chattering or sliding where its contact jumps)\n",
-                      step, 1e3 * depth, burst.ratio, 1e3 * burst.median, heaviestRun().c_str());
-        log += b;
+        const std::string w = detail::burstWarning("step " + std::to_string(step), "steps", depth, burst, heaviestRun());
+        log += w;
         ++burstCount;
-        if (!options.quiet) std::fprintf(stderr, "\n%s", b);
+        if (!options.quiet) std::fprintf(stderr, "\n%s", w.c_str());
     }
 
     void progress(int global, int total, int iteration, const WheelControlParameters& p) const {

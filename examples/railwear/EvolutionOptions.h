@@ -1,6 +1,7 @@
 #pragma once
-// What railwear wheel-wear and rail-wear read alike from their command lines.
+// What railwear wheel-wear and rail-wear read alike from their command lines, and say alike.
 
+#include <cstdio>
 #include <string>
 
 #include "CommandLine.h"
@@ -16,6 +17,13 @@ inline EvolutionOptions evolutionOptions(const CommandLine& cl, const std::strin
     o.resume = cl.flag("continue");
     o.quiet = cl.flag("quiet");
     return o;
+}
+
+/// The last line of a run with bursts of wear (`what`: "wear steps", "iterations").
+inline void reportBursts(int bursts, const char* what, const std::string& out) {
+    if (bursts > 0)
+        std::printf("warning: %d %s far deeper than the %s before them (see %s/run.log)\n", bursts, what, what,
+                    out.c_str());
 }
 
 }  // namespace railwear::cli

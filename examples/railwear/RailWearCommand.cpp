@@ -42,6 +42,7 @@ int runRailWear(const std::vector<std::string>& args) {
     const RailWearResult r = railwear::runRailWear(project, evolutionOptions(cl, *out));
     std::printf("%s: %d iterations, %.1f Mt in %.1f s (%s); results in %s\n", project.name.c_str(), r.iterations,
                 r.tonnage * 1e-9, r.wall, r.stopReason.c_str(), out->c_str());
+    reportBursts(r.bursts, "iterations", *out);
     return 0;
 }
 

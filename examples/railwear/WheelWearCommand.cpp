@@ -36,9 +36,7 @@ int runWheelWear(const std::vector<std::string>& args) {
     const EvolutionResult r = railwear::runWheelWear(project, evolutionOptions(cl, *out));
     std::printf("%s: %d wear steps, %.0f km in %.1f s (%s); results in %s\n", project.name.c_str(), r.steps,
                 r.mileage * 1e-3, r.wall, r.stopReason.c_str(), out->c_str());
-    if (r.bursts > 0)
-        std::printf("warning: %d wear steps far deeper than the steps before them (see %s/run.log)\n", r.bursts,
-                    out->c_str());
+    reportBursts(r.bursts, "wear steps", *out);
     return 0;
 }
 

@@ -34,6 +34,9 @@ struct RailWearResult {
     double tonnage = 0.0;     ///< [kg]
     std::string stopReason;   ///< "done", or why it stopped
     double wall = 0.0;        ///< [s]
+    /// Iterations far deeper than the iterations before them (WearBurstWatch.h), each warned of
+    /// in the run log with the experiment it came from.
+    int bursts = 0;
 };
 
 /// @throws Error for bad project data, a degenerated profile (when interrupting on it) or a run
