@@ -70,7 +70,6 @@ struct Evolution {
     detail::AppendedFiles files;
     double scale = 0.0;                       // c_scale (16.18)
     std::vector<std::vector<WearHistogram>> booked;  // per experiment: its last iteration's rails' wear
-    int burstCount = 0;                       // iterations warned of as bursts of wear
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
     Evolution(const RailWearProject& p, const EvolutionOptions& o)
@@ -210,14 +209,6 @@ struct Evolution {
         return experiments[heaviest].name;
     }
 
-    void warnOfBurst(int iteration, double depth, const WearBurstWatch::Burst& burst) {
-        const std::string w = detail::burstWarning("iteration " + std::to_string(iteration), "iterations", depth,
-                                                   burst, heaviestExperiment());
-        log += w;
-        ++burstCount;
-        if (!options.quiet) std::fprintf(stderr, "\n%s", w.c_str());
-    }
-
     // Eq. 16.21 for both rails; returns the largest depth.
     double update(const std::array<WearHistogram, 2>& h, int iteration) {
         ProfileWearOptions o;
@@ -351,14 +342,14 @@ RailWearResult runRailWear(const RailWearProject& project, const EvolutionOption
     RailWearResult result;
     result.stopReason = "done";
     result.iterations = first;
-    WearBurstWatch bursts;
+    detail::BurstReport bursts("iterations", options.quiet);
     for (int it = first; it < project.wear.iterations; ++it) {
         const auto t0 = std::chrono::steady_clock::now();
         const auto h = e.runIteration(it + 1);
         const auto t1 = std::chrono::steady_clock::now();
         const std::vector<Profile> before = e.current;
         const double depth = e.update(h, it + 1);
-        if (const auto burst = bursts.next(depth)) e.warnOfBurst(it + 1, depth, *burst);
+        bursts.next("iteration " + std::to_string(it + 1), depth, [&] { return e.heaviestExperiment(); }, e.log);
         char b[160];
         std::snprintf(b, sizeof b, "iteration %d: largest depth %.4f mm; runs %.2f s\n", it + 1, 1e3 * depth,
                       std::chrono::duration<double>(t1 - t0).count());
@@ -372,7 +363,7 @@ RailWearResult runRailWear(const RailWearProject& project, const EvolutionOption
     }
     if (!options.quiet) std::fprintf(stderr, "\n");
     result.tonnage = result.iterations * project.wear.tonnage;
-    result.bursts = e.burstCount;
+    result.bursts = bursts.count();
     result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - e.started).count();
     e.log += "stopped: " + result.stopReason + "\n";
     e.files.appendLog(e.log);

@@ -32,17 +32,36 @@ inline std::string progressBar(int done, int total, std::chrono::steady_clock::t
     return "[" + std::string(filled, '#') + std::string(width - filled, ' ') + "]" + b;
 }
 
-/// The warning of a burst of wear, for the log and the terminal: `what` the step or iteration
-/// ("step 4892"), `those` what came before ("steps"), `source` the run that booked most of it.
-inline std::string burstWarning(const std::string& what, const char* those, double depth,
-                                const WearBurstWatch::Burst& burst, const std::string& source) {
-    char b[400];
-    std::snprintf(b, sizeof b,
-                  "warning: %s wore %.4f mm deep, %.0f times the median of the %s before (%.4f mm), most of it "
-                  "from %s: check that run (a wheelset chattering or sliding where its contact jumps)\n",
-                  what.c_str(), 1e3 * depth, burst.ratio, those, 1e3 * burst.median, source.c_str());
-    return b;
-}
+/// A run loop's watch on its steps' largest depths (WearBurstWatch.h): a burst is warned of in
+/// the run's log and, unless quiet, on the terminal, with the run that booked most of it.
+class BurstReport {
+public:
+    /// `those`: what the loop's steps are called ("steps", "iterations").
+    BurstReport(const char* those, bool quiet) : those_(those), quiet_(quiet) {}
+
+    /// Step `what` ("step 4892") wore `depth` deep; `source`() names the run that booked most of
+    /// it, asked for only if it is a burst.
+    template <class Source>
+    void next(const std::string& what, double depth, Source&& source, std::string& log) {
+        const auto burst = watch_.next(depth);
+        if (!burst) return;
+        char b[400];
+        std::snprintf(b, sizeof b,
+                      "warning: %s wore %.4f mm deep, %.0f times the median of the %s before (%.4f mm), most of "
+                      "it from %s: check that run (a wheelset chattering or sliding where its contact jumps)\n",
+                      what.c_str(), 1e3 * depth, burst->ratio, those_, 1e3 * burst->median, source().c_str());
+        log += b;
+        ++count_;
+        if (!quiet_) std::fprintf(stderr, "\n%s", b);
+    }
+    int count() const { return count_; }
+
+private:
+    WearBurstWatch watch_;
+    const char* those_;
+    bool quiet_;
+    int count_ = 0;
+};
 
 /// For every item n < count, the first m ≤ n that is `same` (m, n) among those that are their
 /// own: the item whose work (a contact table, a worn profile) item n takes over.

@@ -61,7 +61,6 @@ struct Evolution {
     std::vector<Profile> reference, current;      // per wheel: wheelset k, side m at 2k + m
     std::vector<Profile> tabled;                  // per wheel: what the contact tables were built of
     double drift = 0.0;                           // Σ of the steps' largest depths since [m]
-    int burstCount = 0;                           // steps warned of as bursts of wear
     std::vector<double> radiusAtZero;             // per wheel
     std::vector<double> halfLength;               // per configuration: of the vehicle
     int wheelsets = 4;
@@ -526,15 +525,6 @@ struct Evolution {
         forEachTask([&](std::size_t n) { tasks[n]->restore(boundary[n]); });
     }
 
-    // A wear step far deeper than the steps before it goes into the profiles like any other;
-    // the log and the terminal say so, with the run it came from.
-    void warnOfBurst(int step, double depth, const WearBurstWatch::Burst& burst) {
-        const std::string w = detail::burstWarning("step " + std::to_string(step), "steps", depth, burst, heaviestRun());
-        log += w;
-        ++burstCount;
-        if (!options.quiet) std::fprintf(stderr, "\n%s", w.c_str());
-    }
-
     void progress(int global, int total, int iteration, const WheelControlParameters& p) const {
         if (options.quiet) return;
         std::fprintf(stderr, "\r%s step %d/%d it %d/%d %.0f km Sd %.2f Sh %.2f qR %.2f ",
@@ -567,7 +557,8 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
     }
     EvolutionResult result;
     result.stopReason = "done";
-    WearBurstWatch bursts;
+    // A step far deeper than the steps before it goes into the profiles like any other: said.
+    detail::BurstReport bursts("steps", options.quiet);
     for (int it = firstIteration; it < project.wear.iterations; ++it) {
         if (!(midIteration && it == firstIteration)) {
             e.startIteration();
@@ -584,7 +575,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
             const std::vector<Profile> before = e.current;
             const auto [depth, rebuilt] = e.update(e.combine(), global + 1);
             ++global;
-            if (const auto burst = bursts.next(depth)) e.warnOfBurst(global, depth, *burst);
+            bursts.next("step " + std::to_string(global), depth, [&] { return e.heaviestRun(); }, e.log);
             const auto p = e.parameters();
             const bool last = global == total;
             const auto stop = e.finished(p);
@@ -619,7 +610,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
     }
     if (!options.quiet) std::fprintf(stderr, "\n");
     result.steps = global;
-    result.bursts = e.burstCount;
+    result.bursts = bursts.count();
     result.mileage = global * project.wear.mileage;
     result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - e.started).count();
     e.log += "stopped: " + result.stopReason + "\n";

@@ -29,5 +29,7 @@ railwear_add_test(test_vehicles SIMBODY SOURCES VehicleTest.cpp LIBRARIES RailWe
 target_compile_definitions(test_vehicles PRIVATE RAILWEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 railwear_add_test(test_wheel_wear_evolution SIMBODY SOURCES WheelWearEvolutionTest.cpp LIBRARIES RailWear::evolution tinyxml2::tinyxml2)
 target_compile_definitions(test_wheel_wear_evolution PRIVATE RAILWEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+railwear_add_test(test_burst_report SIMBODY SOURCES BurstReportTest.cpp LIBRARIES RailWear::evolution)
+target_include_directories(test_burst_report PRIVATE ${PROJECT_SOURCE_DIR}/evolution/src)  # an internal header
 railwear_add_test(test_rail_wear_evolution SIMBODY SOURCES RailWearEvolutionTest.cpp LIBRARIES RailWear::evolution tinyxml2::tinyxml2)
 target_compile_definitions(test_rail_wear_evolution PRIVATE RAILWEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
