@@ -201,11 +201,10 @@ struct Evolution {
         double most = -1.0;
         for (std::size_t n = 0; n < experiments.size(); ++n)
             for (const WearHistogram& h : booked[n])
-                for (double v : h.volumes())
-                    if (experiments[n].weight * v > most) {
-                        most = experiments[n].weight * v;
-                        heaviest = n;
-                    }
+                if (experiments[n].weight * h.largest() > most) {
+                    most = experiments[n].weight * h.largest();
+                    heaviest = n;
+                }
         return experiments[heaviest].name;
     }
 
@@ -342,14 +341,14 @@ RailWearResult runRailWear(const RailWearProject& project, const EvolutionOption
     RailWearResult result;
     result.stopReason = "done";
     result.iterations = first;
-    detail::BurstReport bursts("iterations", options.quiet);
+    detail::BurstReport bursts("iteration", "iterations", options.quiet);
     for (int it = first; it < project.wear.iterations; ++it) {
         const auto t0 = std::chrono::steady_clock::now();
         const auto h = e.runIteration(it + 1);
         const auto t1 = std::chrono::steady_clock::now();
         const std::vector<Profile> before = e.current;
         const double depth = e.update(h, it + 1);
-        bursts.next("iteration " + std::to_string(it + 1), depth, [&] { return e.heaviestExperiment(); }, e.log);
+        bursts.next(it + 1, depth, [&] { return e.heaviestExperiment(); }, e.log);
         char b[160];
         std::snprintf(b, sizeof b, "iteration %d: largest depth %.4f mm; runs %.2f s\n", it + 1, 1e3 * depth,
                       std::chrono::duration<double>(t1 - t0).count());

@@ -36,20 +36,20 @@ inline std::string progressBar(int done, int total, std::chrono::steady_clock::t
 /// the run's log and, unless quiet, on the terminal, with the run that booked most of it.
 class BurstReport {
 public:
-    /// `those`: what the loop's steps are called ("steps", "iterations").
-    BurstReport(const char* those, bool quiet) : those_(those), quiet_(quiet) {}
+    /// `one`, `those`: what the loop's steps are called ("step", "steps"; "iteration", ...).
+    BurstReport(const char* one, const char* those, bool quiet) : one_(one), those_(those), quiet_(quiet) {}
 
-    /// Step `what` ("step 4892") wore `depth` deep; `source`() names the run that booked most of
-    /// it, asked for only if it is a burst.
+    /// Step `index` wore `depth` deep; `source`() names the run that booked most of it, asked
+    /// for only if it is a burst.
     template <class Source>
-    void next(const std::string& what, double depth, Source&& source, std::string& log) {
+    void next(int index, double depth, Source&& source, std::string& log) {
         const auto burst = watch_.next(depth);
         if (!burst) return;
         char b[400];
         std::snprintf(b, sizeof b,
-                      "warning: %s wore %.4f mm deep, %.0f times the median of the %s before (%.4f mm), most of "
-                      "it from %s: check that run (a wheelset chattering or sliding where its contact jumps)\n",
-                      what.c_str(), 1e3 * depth, burst->ratio, those_, 1e3 * burst->median, source().c_str());
+                      "warning: %s %d wore %.4f mm deep, %.0f times the median of the %s before (%.4f mm), most "
+                      "of it from %s: check that run (a wheelset chattering or sliding where its contact jumps)\n",
+                      one_, index, 1e3 * depth, burst->ratio, those_, 1e3 * burst->median, source().c_str());
         log += b;
         ++count_;
         if (!quiet_) std::fprintf(stderr, "\n%s", b);
@@ -58,7 +58,7 @@ public:
 
 private:
     WearBurstWatch watch_;
-    const char* those_;
+    const char *one_, *those_;
     bool quiet_;
     int count_ = 0;
 };

@@ -274,14 +274,16 @@ struct Evolution {
     std::string heaviestRun() const {
         std::size_t heaviest = 0;
         double most = -1.0;
-        for (std::size_t n = 0; n < tasks.size(); ++n)
+        for (std::size_t n = 0; n < tasks.size(); ++n) {
+            double largest = 0.0;
             for (int k = 0; k < wheelsets; ++k)
                 for (Side side : {Side::Left, Side::Right})
-                    for (double v : tasks[n]->recorder(k).wheel(side).volumes())
-                        if (weightOf(n) * v > most) {
-                            most = weightOf(n) * v;
-                            heaviest = n;
-                        }
+                    largest = std::max(largest, tasks[n]->recorder(k).wheel(side).largest());
+            if (weightOf(n) * largest > most) {
+                most = weightOf(n) * largest;
+                heaviest = n;
+            }
+        }
         return tasks[heaviest]->name();
     }
 
@@ -558,7 +560,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
     EvolutionResult result;
     result.stopReason = "done";
     // A step far deeper than the steps before it goes into the profiles like any other: said.
-    detail::BurstReport bursts("steps", options.quiet);
+    detail::BurstReport bursts("step", "steps", options.quiet);
     for (int it = firstIteration; it < project.wear.iterations; ++it) {
         if (!(midIteration && it == firstIteration)) {
             e.startIteration();
@@ -575,7 +577,7 @@ EvolutionResult runWheelWear(const WheelWearProject& project, const EvolutionOpt
             const std::vector<Profile> before = e.current;
             const auto [depth, rebuilt] = e.update(e.combine(), global + 1);
             ++global;
-            bursts.next("step " + std::to_string(global), depth, [&] { return e.heaviestRun(); }, e.log);
+            bursts.next(global, depth, [&] { return e.heaviestRun(); }, e.log);
             const auto p = e.parameters();
             const bool last = global == total;
             const auto stop = e.finished(p);

@@ -65,4 +65,8 @@ void WearHistogram::clear() { std::fill(volumes_.begin(), volumes_.end(), 0.0); 
 
 double WearHistogram::total() const { return std::accumulate(volumes_.begin(), volumes_.end(), 0.0); }
 
+double WearHistogram::largest() const {
+    return volumes_.empty() ? 0.0 : *std::max_element(volumes_.begin(), volumes_.end());
+}
+
 }  // namespace railwear

@@ -42,6 +42,8 @@ public:
     double centre(std::size_t i) const { return (static_cast<double>(i) + 0.5) * width_; }
     const std::vector<double>& volumes() const { return volumes_; }
     double total() const;
+    /// The largest volume of any one bin [m³].
+    double largest() const;
 
 private:
     double arcLength_, width_;
