@@ -14,6 +14,7 @@
 #include "railwear/contact/HertzContact.h"
 #include "railwear/contact/KalkerCoefficients.h"
 #include "railwear/contact/KikPiotrowski.h"
+#include "railwear/contact/RailSurface.h"
 #include "railwear/contact/WheelsetContactGeometry.h"
 
 using namespace railwear;
@@ -285,4 +286,179 @@ TEST(KikPiotrowski, ApproachesHertzForAnEllipticGeometry) {
         EXPECT_NEAR(exact.area, pi * h.a * h.b, 0.02 * pi * h.a * h.b) << approach;
         EXPECT_NEAR(exact.maxPressure, h.maxPressure, 0.02 * h.maxPressure) << approach;
     }
+}
+
+namespace {
+
+// A contact point on a rail face at `angle`, `radius` below the axle, whose separation function
+// h(η) over |η| ≤ half is sampled every 2 µm as a contact search would.
+template <class Separation>
+ContactPoint sampledPoint(double radius, double angle, double half, std::vector<SeparationNode>& nodes, Separation h) {
+    const double step = 2e-6;
+    const int n = static_cast<int>(2.0 * half / step) + 1;
+    nodes.resize(n);
+    for (int k = 0; k < n; ++k) {
+        const double eta = -half + k * step, hk = h(eta);
+        nodes[k] = {hk, radius - (eta * std::sin(angle) + hk * std::cos(angle)), eta, eta};
+    }
+    ContactPoint p;
+    p.geometry.contactAngle = angle;
+    p.geometry.rollingRadius = radius;
+    p.separation.setStep(step);
+    p.separation.add({nodes.data(), n, -half, 0.0, 1.0});
+    return p;
+}
+
+// A wheel whose flank is a torus, its cross-section a circle of radius rho, pressed by
+// `approach` against a flat rail face whose normal stands at `angle` from the vertical; the
+// contact point lies `radius` below the axle. The separation function is the circle's, sampled
+// every 2 µm as a contact search would.
+struct TorusOnFace {
+    double radius, rho, angle, approach;
+
+    ContactPoint point(std::vector<SeparationNode>& nodes) const {
+        return sampledPoint(radius, angle, 0.9 * rho, nodes, [&](double eta) { return rho - std::sqrt(rho * rho - eta * eta); });
+    }
+
+    // The torus's own overlap with the face at (x, η): the section turned by x about the axle
+    // is every point lifted by R − √(R² − x²) (R its distance from the axle), straight up.
+    double overlap(double x, double eta) const {
+        const double s = std::sin(angle), c = std::cos(angle);
+        auto at = [&](double theta, double& zeta) {
+            const double es = rho * std::sin(theta), zs = rho * (1.0 - std::cos(theta));
+            const double r = radius - (es * s + zs * c), u = r - std::sqrt(r * r - x * x);
+            zeta = zs + u * c;
+            return es + u * s;
+        };
+        double lo = -1.5, hi = 1.5, zeta = 0.0;  // the section angle that lands at η
+        for (int i = 0; i < 100; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            (at(mid, zeta) < eta ? lo : hi) = mid;
+        }
+        at(0.5 * (lo + hi), zeta);
+        return approach - zeta;
+    }
+
+    // Half-length of the strip at η where the torus's overlap falls to `level`.
+    double halfLength(double eta, double level) const {
+        double lo = 0.0, hi = 0.9 * radius;
+        for (int i = 0; i < 100; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            (overlap(mid, eta) > level ? lo : hi) = mid;
+        }
+        return 0.5 * (lo + hi);
+    }
+};
+
+}  // namespace
+
+TEST(KikPiotrowski, AFlankPatchIsAsLongAsTheTorusOverlapsTheFaceUpToAVerticalFlank) {
+    // The strips' half-lengths against the exact overlap of a torus (a wheel of r = 0.46 m with
+    // an R20 flank) and a flat face, 20 µm deep. At 60° the rolling circle's x²·cosδ/(2r)
+    // decides; towards 90° the section's slide along itself, x⁴/(8r²ρ) at 90°, where cosδ
+    // vanishes (the quadratic alone made the strips metres long; beyond 90°, empty). The two
+    // strips by the maximum are compared as their mean (the section's slope, left out,
+    // lengthens one and shortens the other), and the patch's area.
+    const KikPiotrowski kp(steel(), {});
+    for (double degrees : {60.0, 80.0, 88.0, 90.0, 92.0}) {
+        const TorusOnFace torus{0.46, 0.020, degrees * pi / 180.0, 20e-6};
+        std::vector<SeparationNode> nodes;
+        const ContactPoint point = torus.point(nodes);
+        ContactPatch patch;
+        ASSERT_TRUE(kp.solve(point, {torus.approach, 0.0}, 0.0, patch)) << degrees;
+        const double level = patch.approach - patch.virtualPenetration;
+        const int mid = patch.strips / 2;
+        double area = 0.0;
+        for (int j = 0; j < patch.strips; ++j) area += 2.0 * torus.halfLength(patch.stripEta[j], level) * patch.stripWidth;
+        const double exact = 0.5 * (torus.halfLength(patch.stripEta[mid - 1], level) + torus.halfLength(patch.stripEta[mid], level));
+        const double model = 0.5 * (patch.stripHalfLength[mid - 1] + patch.stripHalfLength[mid]);
+        std::printf("%4.0f deg: centre strips %.2f mm (torus %.2f), area %.1f mm2 (torus %.1f), N %.1f kN\n", degrees,
+                    1e3 * model, 1e3 * exact, 1e6 * patch.area, 1e6 * area, 1e-3 * patch.normalForce);
+        EXPECT_NEAR(model, exact, 0.01 * exact) << degrees;
+        EXPECT_NEAR(patch.area, area, 0.05 * area) << degrees;
+    }
+}
+
+TEST(KikPiotrowski, TheNormalForceIsSmoothThroughAVerticalFlank) {
+    // From 89° to 91° in steps of 0.05° the torus's force grows as its patch lengthens, by
+    // under 2 % a step and without a kink: each step's change within 10 % of the one before.
+    const KikPiotrowski kp(steel(), {});
+    std::vector<double> force;
+    for (int i = 0; i <= 40; ++i) {
+        const double degrees = 89.0 + 0.05 * i;
+        const TorusOnFace torus{0.46, 0.020, degrees * pi / 180.0, 20e-6};
+        std::vector<SeparationNode> nodes;
+        ContactPatch patch;
+        ASSERT_TRUE(kp.solve(torus.point(nodes), {torus.approach, 0.0}, 0.0, patch)) << degrees;
+        force.push_back(patch.normalForce);
+    }
+    for (std::size_t i = 1; i < force.size(); ++i) {
+        EXPECT_NEAR(force[i], force[i - 1], 0.02 * force[i - 1]) << i;
+        if (i > 1) {
+            EXPECT_NEAR(force[i] - force[i - 1], force[i - 1] - force[i - 2], 0.1 * (force[i - 1] - force[i - 2])) << i;
+        }
+    }
+}
+
+TEST(KikPiotrowski, FlatFacesAtAVerticalFlankMakeABoundedPatch) {
+    // A flank worn flat against a flat gauge face (the separation zero over 10 mm, rising on R2
+    // at both ends), 20 µm deep, from 89.5° to 90.5° in steps of 0.02°: neither surface's
+    // curvature bounds the strips, the slide past the patch's edge does. Every patch finite and
+    // shorter than the wheel's radius; no step changes the force by more than 3 % (a lift of a
+    // few millimetres parts the faces by u·cosδ, so that the force does change: 93 kN at 89.9°,
+    // 102 kN at 90°).
+    const KikPiotrowski kp(steel(), {});
+    auto flat = [](double eta) {
+        const double beyond = std::max(0.0, std::abs(eta) - 0.005);
+        return beyond * beyond / (2.0 * 0.002);
+    };
+    double last = 0.0;
+    for (int i = 0; i <= 50; ++i) {
+        const double degrees = 89.5 + 0.02 * i;
+        std::vector<SeparationNode> nodes;
+        ContactPatch patch;
+        ASSERT_TRUE(kp.solve(sampledPoint(0.46, degrees * pi / 180.0, 0.006, nodes, flat), {20e-6, 0.0}, 0.0, patch));
+        if (i % 10 == 0)
+            std::printf("%5.1f deg: %.0f mm long, %.0f mm2, N %.0f kN\n", degrees, 1e3 * patch.length,
+                        1e6 * patch.area, 1e-3 * patch.normalForce);
+        ASSERT_TRUE(std::isfinite(patch.normalForce)) << degrees;
+        EXPECT_LT(patch.length, 0.46) << degrees;
+        if (i > 0) {
+            EXPECT_NEAR(patch.normalForce, last, 0.03 * last) << degrees;
+        }
+        last = patch.normalForce;
+    }
+}
+
+TEST(KikPiotrowski, APatchDownAGaugeCornerTakesTheFacesNormal) {
+    // A rail whose R13 gauge corner runs into a vertical gauge face, a point on the corner at
+    // 45°, and the surfaces interpenetrating most 15 mm of arc further down, on the face (a worn
+    // flank conforming to it): the patch's normal is the face's, 90°; turned from the point by
+    // the corner's curvature it would be 112°, a patch hanging under the face.
+    std::vector<Eigen::Vector2d> shape;
+    for (int i = 0; i <= 170; ++i) shape.emplace_back(0.0, -0.030 + 1e-4 * i);  // the face
+    for (int i = 1; i <= 90; ++i) {
+        const double t = pi / 2 * i / 90;
+        shape.emplace_back(0.013 - 0.013 * std::cos(t), -0.013 + 0.013 * std::sin(t));
+    }
+    for (int i = 1; i <= 200; ++i) shape.emplace_back(0.013 + 2.5e-4 * i, 0.0);  // the top
+    const RailSurface rail(Profile(ProfileKind::Rail, shape, "corner and face"), RailMounting{});
+    const double s45 = 0.017 + 0.013 * pi / 4, sMax = 0.012;
+    std::vector<SeparationNode> nodes;
+    ContactPoint point = sampledPoint(0.47, pi / 4, 0.025, nodes, [&](double eta) {
+        const double d = eta - (sMax - s45);
+        return d * d / (2.0 * 0.02);
+    });
+    for (SeparationNode& n : nodes) n.railArc += s45;
+    point.geometry.railArc = s45;
+    point.geometry.railAngleRate = -rail.profile().curvature(s45);
+    ASSERT_NEAR(std::atan2(rail.tangent(s45).y(), rail.tangent(s45).x()), pi / 4, 1e-3);
+    const KikPiotrowski kp(steel(), {});
+    ContactPatch patch;
+    point.rail = &rail;
+    ASSERT_TRUE(kp.solve(point, {20e-6, 0.0}, 0.0, patch));
+    EXPECT_NEAR(patch.contactAngle, pi / 2, 1e-3);
+    point.rail = nullptr;  // the first order alone
+    ASSERT_TRUE(kp.solve(point, {20e-6, 0.0}, 0.0, patch));
+    EXPECT_NEAR(patch.contactAngle, pi / 4 + (s45 - sMax) / 0.013, 0.01);
 }

@@ -159,7 +159,10 @@ void ContactTable::prepare(const WheelsetContactGeometry& geometry, const Wheels
 
 bool ContactTable::lookupAligned(const WheelsetContactGeometry& geometry, const WheelsetPose& pose, double radius,
                                  WheelsetContact& out) const {
-    return fillAligned(preparedWalk(geometry, pose, radius), pose.yaw, out);
+    if (!fillAligned(preparedWalk(geometry, pose, radius), pose.yaw, out)) return false;
+    for (Side s : {Side::Left, Side::Right})
+        for (int q = 0; q < out.side(s).count; ++q) out.side(s).points[q].rail = &geometry.rail(s);
+    return true;
 }
 
 ContactTable::AlignedWalk ContactTable::preparedWalk(const WheelsetContactGeometry& geometry, const WheelsetPose& pose,
@@ -578,6 +581,7 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
             g.wheelVertical = blend(&ContactPointGeometry::wheelVertical);
             ContactPoint& cp = sc.points[q];
             cp.geometry = g;
+            cp.rail = nullptr;  // the table keeps no rail; lookupAligned(geometry, ...) names it
             cp.separation.clear();
             cp.separation.setStep(separationStep_);
             if (!wear_[s].empty()) cp.separation.setWear(&wear_[s]);

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
+#include "railwear/contact/RailSurface.h"
 #include "ElementStations.h"
 #include "HertzFactors.h"
 #include "StripKernel.h"
@@ -24,6 +26,63 @@ double discreteScale(const ContactPatch& p, double force) {
     for (int j = 0; j < p.strips; ++j) sum += p.stripHalfLength[j] * p.stripHalfLength[j];
     sum *= detail::elementStations(n).rootSum * 2.0 / n * p.stripWidth;
     return sum > 0.0 ? force / sum : 0.0;
+}
+
+// How a strip's surfaces part along the rolling direction. At x from the contact the wheel's
+// cross-section is lifted by u = x²/(2r) straight up in the side frame (the wheel is a body of
+// revolution): by u·cosδ along the patch normal and by u·sinδ along η, the section sliding
+// along itself. With the section the circle of curvature κ that it is at the maximum η0, the
+// strip at η leaves the rail by
+//     g(u) = u·(cosδ − κ·sinδ·(η − η0)) + ½κ·sin²δ·u²,
+// x²·cosδ/(2r) at the tread, and finite at a vertical flank, where cosδ vanishes and the
+// quadratic alone made the strips endless (and at δ > 90° empty, so that the force flickered
+// between the two). Where the circle does not bound a strip (a flat or hollow section), the
+// slide does: it may carry into the strip wheel material from beyond the patch's edge only as
+// far as the lift presses that material into the rail (on flat faces at 90°, not at all).
+class StripLift {
+public:
+    // κ: the rail's curvature in the cross-section plus the overlap's, from the parabola
+    // through the maximum and the patch's edges (where the overlap is δ and δ − δ0). `fall`:
+    // the overlap's mean slope beyond the edge the slide comes from (η < etaLo for sinδ > 0).
+    StripLift(double angle, double railCurvature, double delta0, double etaLo, double etaMax, double etaHi,
+              double fall)
+        : cos_(std::cos(angle)), sin_(std::sin(angle)), etaLo_(etaLo), etaMax_(etaMax), etaHi_(etaHi) {
+        const double below = etaMax - etaLo, above = etaHi - etaMax;
+        curvature_ = railCurvature + (below > 0.0 && above > 0.0 ? 2.0 * delta0 / (below * above) : 0.0);
+        quartic_ = 0.5 * std::max(0.0, curvature_) * sin_ * sin_;
+        // A lift at cosδ < 0 presses the material beyond the edge in by u·|cosδ|, against the
+        // overlap's fall there: the room widens, fourfold at most.
+        const double pressed = cos_ < 0.0 && fall > 0.0 ? -cos_ / fall : 0.0;
+        perRoom_ = std::max(std::abs(sin_) - pressed, 0.25 * std::abs(sin_));
+    }
+    // The mean rate c = g/u at which a strip at η with the virtual interpenetration g > 0 parts
+    // over the lift u that takes it apart: u·c = g (cosδ at the tread).
+    double rate(double g, double eta) const {
+        const double c = cos_ - curvature_ * sin_ * (eta - etaMax_);
+        const double root = std::sqrt(c * c + 4.0 * quartic_ * g);
+        const double r = c > 0.0 ? 0.5 * (c + root) : quartic_ > 0.0 ? 2.0 * quartic_ * g / (root - c) : 0.0;
+        const double room = sin_ > 0.0 ? eta - etaLo_ : etaHi_ - eta;  // η the slide may cross
+        if (room > 0.0) return std::max(r, g * perRoom_ / room);
+        return r > 0.0 ? r : std::numeric_limits<double>::infinity();  // on the edge: no length
+    }
+
+private:
+    double cos_, sin_, etaLo_, etaMax_, etaHi_;
+    double curvature_ = 0.0, quartic_ = 0.0, perRoom_ = 0.0;
+};
+
+// The rail's normal at rail arc s, as a contact angle, and how fast it turns along the arc.
+// Without the rail surface, turned from the point's by the rail's curvature there: a first
+// order that fails where the maximum lies far down a gauge corner (on a gauge face conforming
+// to a worn flank, 11 mm of arc gave 117° for the face's 89°, and a patch beyond 90°).
+struct RailNormal {
+    double angle, turnRate;
+};
+RailNormal railNormal(const ContactPoint& point, double s) {
+    const ContactPointGeometry& g = point.geometry;
+    if (!point.rail) return {g.contactAngle + g.railAngleRate * (s - g.railArc), g.railAngleRate};
+    const Eigen::Vector2d t = point.rail->tangent(s);
+    return {std::atan2(t.y(), t.x()), -point.rail->profile().curvature(s)};
 }
 
 void equivalentEllipse(ContactPatch& p) {
@@ -61,8 +120,8 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
     // The patch's normal is the rail's where the surfaces interpenetrate most: off the contact
     // point where the pose is rolled from the rigid one, or the wheel has worn since the table.
     const SeparationNode maximum = h.at(etaMax);
-    const ContactPointGeometry& g = point.geometry;
-    const double angle = g.contactAngle + g.railAngleRate * (maximum.railArc - g.railArc);
+    const RailNormal normal = railNormal(point, maximum.railArc);
+    const double angle = normal.angle;
 
     // The run around the maximum where the virtual interpenetration is positive: stepped out
     // four nodes at a time, the crossing then found by regula falsi on the bracket.
@@ -98,15 +157,25 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
     };
     double across = parameters_.interpenetrationFactor, lengthScale = 1.0;
     double etaLo = edge(-1.0, (1.0 - across) * delta), etaHi = edge(1.0, (1.0 - across) * delta);
-    const double cosDelta = std::cos(angle);
+    auto lift = [&] {
+        // The overlap's fall just beyond the edge the slide comes from (over one strip of the
+        // smallest count): a flat face ending on a fillet falls steeply there, a torus as its
+        // parabola.
+        const bool upwards = std::sin(angle) > 0.0;
+        const double edgeEta = upwards ? etaLo : etaHi, reach = (etaHi - etaLo) / parameters_.minStrips;
+        const double probe = std::clamp(edgeEta + (upwards ? -reach : reach), lo, hi);
+        const double span = std::abs(probe - edgeEta), level = (1.0 - across) * delta;
+        const double fall = span > 0.0 ? std::max(0.0, (level - o(probe)) / span) : 0.0;
+        return StripLift(angle, normal.turnRate, across * delta, etaLo, etaMax, etaHi, fall);
+    };
     if (parameters_.scaling == KikPiotrowskiParameters::Scaling::HertzCalibrated) {
         // Effective curvatures: across, from the run of the current ε (ε·δ = B·(w/2)² for a
         // quadratic separation); along, the wheel's rolling circle seen along the normal.
-        const double along = cosDelta / (2.0 * maximum.radius);
         for (int pass = 0; pass < 2; ++pass) {
             const double half = 0.5 * (etaHi - etaLo);
             if (!(half > 0.0)) break;
             const double b = across * delta / (half * half);
+            const double along = lift().rate(across * delta, etaMax) / (2.0 * maximum.radius);
             const detail::HertzFactors f = detail::hertzFactors(b / along);
             across = f.across;
             lengthScale = f.along / f.across;
@@ -117,6 +186,10 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
     const double delta0 = across * delta, threshold = delta - delta0;
     const double width = etaHi - etaLo;
     if (width <= 0.0) return false;
+    const StripLift strip = lift();
+    auto halfLength = [&](double g, double eta, double radius) {
+        return g > 0.0 ? std::sqrt(2.0 * radius * g * lengthScale / strip.rate(g, eta)) : 0.0;
+    };
 
     const int n = std::min(kMaxStrips, std::max(parameters_.minStrips,
                                                 static_cast<int>(std::ceil(width / parameters_.stripWidth))));
@@ -133,7 +206,7 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
         const double eta = etaLo + (j + 0.5) * dEta;
         const SeparationNode& node = nodes[j];
         const double g = overlap.atPoint + overlap.slope * eta - node.h - threshold;
-        const double a = std::sqrt(std::max(0.0, 2.0 * node.radius * g * lengthScale / cosDelta));
+        const double a = halfLength(g, eta, node.radius);
         patch.stripEta[j] = eta;
         patch.stripHalfLength[j] = a;
         patch.stripWheelArc[j] = node.wheelArc;
@@ -172,7 +245,7 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
     patch.approach = delta;
     patch.virtualPenetration = delta0;
     patch.normalForce = force;
-    patch.maxPressure = force / d1 * std::sqrt(2.0 * maximum.radius * delta0 * lengthScale / cosDelta);
+    patch.maxPressure = force / d1 * halfLength(delta0, etaMax, maximum.radius);
     patch.pressureScale = discreteScale(patch, force);
     patch.area = area;
     patch.length = longest;

@@ -398,6 +398,7 @@ void findContactPoints(const WheelSurface& wheel, const RailSurface& rail, const
         const Basin b = basinOf(L.gap, ws, chosen[c]);
         ContactPoint& p = out.points[out.count++];
         p.geometry = pointGeometry(L, b.minimum, wheel, rail);
+        p.rail = &rail;
         p.separation.clear();
         p.separation.setStep(o.separationStep);
         // Storage is sized by WheelsetContactGeometry::prepare(); views keep pointers into it.

@@ -152,9 +152,15 @@ struct ContactPointGeometry {
     double wheelArc = 0.0, wheelLateral = 0.0, wheelVertical = 0.0;  ///< wheel profile coordinates
 };
 
+class RailSurface;
+
 struct ContactPoint {
     ContactPointGeometry geometry;
     SeparationView separation;
+    /// The rail surface the point lies on, whose normal where the surfaces interpenetrate most
+    /// frames the point's patch (KikPiotrowski.h); null: the normal turned by the rail's
+    /// curvature at the point, to first order.
+    const RailSurface* rail = nullptr;
 };
 
 /// Contact points of one wheel that a search keeps (the lowest basins).
