@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "railwear/contact/RailSurface.h"
@@ -31,14 +30,17 @@ double discreteScale(const ContactPatch& p, double force) {
 // How a strip's surfaces part along the rolling direction. At x from the contact the wheel's
 // cross-section is lifted by u = x²/(2r) straight up in the side frame (the wheel is a body of
 // revolution): by u·cosδ along the patch normal and by u·sinδ along η, the section sliding
-// along itself. With the section the circle of curvature κ that it is at the maximum η0, the
-// strip at η leaves the rail by
-//     g(u) = u·(cosδ − κ·sinδ·(η − η0)) + ½κ·sin²δ·u²,
+// along itself. With the section the circle of curvature κ that it is at the maximum, a strip
+// leaves the rail by
+//     g(u) = u·cosδ + ½κ·sin²δ·u²,
 // x²·cosδ/(2r) at the tread, and finite at a vertical flank, where cosδ vanishes and the
 // quadratic alone made the strips endless (and at δ > 90° empty, so that the force flickered
-// between the two). Where the circle does not bound a strip (a flat or hollow section), the
-// slide does: it may carry into the strip wheel material from beyond the patch's edge only as
-// far as the lift presses that material into the rail (on flat faces at 90°, not at all).
+// between the two). The section's slope off the maximum, a term −u·sinδ·κ·(η − η0), is left
+// out: exact on a torus, it took κ from the patch's ends across a wide conformal patch (a worn
+// throat wrapping a gauge corner, 23 mm across, 35° to 67°), where it made strips 0.36 m long.
+// Where the circle does not bound a strip (a hollow section at 90°), the slide does, as a last
+// bound: it may carry into the strip wheel material from no further than a patch's width
+// beyond the patch's edge, more only as the lift presses that material into the rail.
 class StripLift {
 public:
     // κ: the rail's curvature in the cross-section plus the overlap's, from the parabola
@@ -46,29 +48,30 @@ public:
     // the overlap's mean slope beyond the edge the slide comes from (η < etaLo for sinδ > 0).
     StripLift(double angle, double railCurvature, double delta0, double etaLo, double etaMax, double etaHi,
               double fall)
-        : cos_(std::cos(angle)), sin_(std::sin(angle)), etaLo_(etaLo), etaMax_(etaMax), etaHi_(etaHi) {
+        : cos_(std::cos(angle)), sin_(std::sin(angle)), etaLo_(etaLo), etaHi_(etaHi) {
         const double below = etaMax - etaLo, above = etaHi - etaMax;
-        curvature_ = railCurvature + (below > 0.0 && above > 0.0 ? 2.0 * delta0 / (below * above) : 0.0);
-        quartic_ = 0.5 * std::max(0.0, curvature_) * sin_ * sin_;
+        const double curvature = railCurvature + (below > 0.0 && above > 0.0 ? 2.0 * delta0 / (below * above) : 0.0);
+        quartic_ = 0.5 * std::max(0.0, curvature) * sin_ * sin_;
         // A lift at cosδ < 0 presses the material beyond the edge in by u·|cosδ|, against the
         // overlap's fall there: the room widens, fourfold at most.
         const double pressed = cos_ < 0.0 && fall > 0.0 ? -cos_ / fall : 0.0;
         perRoom_ = std::max(std::abs(sin_) - pressed, 0.25 * std::abs(sin_));
     }
     // The mean rate c = g/u at which a strip at η with the virtual interpenetration g > 0 parts
-    // over the lift u that takes it apart: u·c = g (cosδ at the tread).
+    // over the lift u that takes it apart: u·c = g (cosδ at the tread). Positive wherever the
+    // patch has a width.
     double rate(double g, double eta) const {
-        const double c = cos_ - curvature_ * sin_ * (eta - etaMax_);
-        const double root = std::sqrt(c * c + 4.0 * quartic_ * g);
+        const double c = cos_, root = std::sqrt(c * c + 4.0 * quartic_ * g);
         const double r = c > 0.0 ? 0.5 * (c + root) : quartic_ > 0.0 ? 2.0 * quartic_ * g / (root - c) : 0.0;
-        const double room = sin_ > 0.0 ? eta - etaLo_ : etaHi_ - eta;  // η the slide may cross
-        if (room > 0.0) return std::max(r, g * perRoom_ / room);
-        return r > 0.0 ? r : std::numeric_limits<double>::infinity();  // on the edge: no length
+        // The slide may cross the patch and as much again beyond its edge (where the wheel's
+        // section, not the rail's, may bound it: a torus on a gauge corner slides so far).
+        const double room = (sin_ > 0.0 ? eta - etaLo_ : etaHi_ - eta) + (etaHi_ - etaLo_);
+        return std::max(r, g * perRoom_ / room);
     }
 
 private:
-    double cos_, sin_, etaLo_, etaMax_, etaHi_;
-    double curvature_ = 0.0, quartic_ = 0.0, perRoom_ = 0.0;
+    double cos_, sin_, etaLo_, etaHi_;
+    double quartic_ = 0.0, perRoom_ = 0.0;
 };
 
 // The rail's normal at rail arc s, as a contact angle, and how fast it turns along the arc.

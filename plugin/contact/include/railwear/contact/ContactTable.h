@@ -100,8 +100,9 @@ public:
     /// that a roll of `pose` away from the rigid one is left as a tilt. Returns false where y'
     /// is outside the table's range. @throws Error if it reads nodes that wait for prepare().
     bool lookupAligned(const WheelsetPose& pose, double radius, WheelsetContact& out) const;
-    /// prepare() and lookupAligned() in one: the same result, walking the nodes once. Several
-    /// threads may call it at once.
+    /// prepare() and lookupAligned() in one: the same result, walking the nodes once, and the
+    /// points told `geometry`'s rails (ContactPoint::rail; the look-ups above leave it null).
+    /// Several threads may call it at once.
     bool lookupAligned(const WheelsetContactGeometry& geometry, const WheelsetPose& pose, double radius,
                        WheelsetContact& out) const;
 
