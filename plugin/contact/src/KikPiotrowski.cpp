@@ -46,9 +46,9 @@ public:
     // κ: the rail's curvature in the cross-section plus the overlap's, from the parabola
     // through the maximum and the patch's edges (where the overlap is δ and δ − δ0). `fall`:
     // the overlap's mean slope beyond the edge the slide comes from (η < etaLo for sinδ > 0).
-    StripLift(double angle, double railCurvature, double delta0, double etaLo, double etaMax, double etaHi,
-              double fall)
-        : cos_(std::cos(angle)), sin_(std::sin(angle)), etaLo_(etaLo), etaHi_(etaHi) {
+    StripLift(double cosAngle, double sinAngle, double railCurvature, double delta0, double etaLo, double etaMax,
+              double etaHi, double fall)
+        : cos_(cosAngle), sin_(sinAngle), etaLo_(etaLo), etaHi_(etaHi) {
         const double below = etaMax - etaLo, above = etaHi - etaMax;
         const double curvature = railCurvature + (below > 0.0 && above > 0.0 ? 2.0 * delta0 / (below * above) : 0.0);
         quartic_ = 0.5 * std::max(0.0, curvature) * sin_ * sin_;
@@ -124,7 +124,7 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
     // point where the pose is rolled from the rigid one, or the wheel has worn since the table.
     const SeparationNode maximum = h.at(etaMax);
     const RailNormal normal = railNormal(point, maximum.railArc);
-    const double angle = normal.angle;
+    const double angle = normal.angle, cosAngle = std::cos(angle), sinAngle = std::sin(angle);
 
     // The run around the maximum where the virtual interpenetration is positive: stepped out
     // four nodes at a time, the crossing then found by regula falsi on the bracket.
@@ -164,12 +164,12 @@ bool KikPiotrowski::solve(const ContactPoint& point, const Interpenetration& ove
         // The overlap's fall just beyond the edge the slide comes from (over one strip of the
         // smallest count): a flat face ending on a fillet falls steeply there, a torus as its
         // parabola.
-        const bool upwards = std::sin(angle) > 0.0;
+        const bool upwards = sinAngle > 0.0;
         const double edgeEta = upwards ? etaLo : etaHi, reach = (etaHi - etaLo) / parameters_.minStrips;
         const double probe = std::clamp(edgeEta + (upwards ? -reach : reach), lo, hi);
         const double span = std::abs(probe - edgeEta), level = (1.0 - across) * delta;
         const double fall = span > 0.0 ? std::max(0.0, (level - o(probe)) / span) : 0.0;
-        return StripLift(angle, normal.turnRate, across * delta, etaLo, etaMax, etaHi, fall);
+        return StripLift(cosAngle, sinAngle, normal.turnRate, across * delta, etaLo, etaMax, etaHi, fall);
     };
     if (parameters_.scaling == KikPiotrowskiParameters::Scaling::HertzCalibrated) {
         // Effective curvatures: across, from the run of the current ε (ε·δ = B·(w/2)² for a
