@@ -56,9 +56,10 @@ ContactTable::Options WheelsetTrackContact::defaultTableOptions() {
     // Nodes every 0.1 mm. On worn wheels, where the contact runs fast across conformal treads
     // and flanges, the blended rigid state puts the frictional power of 7 % of the poses more
     // than 2 % off an online evaluation (0.9 % on average, up to 40 % on a flange; 0.34 % and
-    // 2.6 % at 0.05 mm). The denser nodes are not the default: with them the wheel-wear
-    // sample's full run wore its second wheelset's flank 2 mm deep in one 10 km step at
-    // 48,920 km (not traced; README, "Wheel wear").
+    // 2.6 % at 0.05 mm). The denser nodes are not the default yet: their full run wore a flank
+    // 2 mm deep in one 10 km step, through a patch frame turned past 90° (since taken from the
+    // rail's own normal, KikPiotrowski.h; continued with it, no burst), and a full run from the
+    // start with the mended patch is still to make (README, "Wheel wear").
     o.lateralRange = 30e-3;
     o.lateralNodes = 601;
     o.yawNodes = {0.0, 0.005, 0.010, 0.020, 0.040};
