@@ -1,10 +1,16 @@
 #!/usr/bin/env bash
 # Installs RailWear's build and test dependencies from Debian 12 packages, only when missing.
-# Usage: scripts/install-deps.sh   (as root, or with sudo available)
+# Usage: cmake/install-deps.sh [--tests]   (as root, or with sudo available)
+#   --tests  also Chromium, with which the report tests check that their pages render
 set -euo pipefail
 
 packages=(cmake g++ make libsimbody-dev libeigen3-dev libtbb-dev libtinyxml2-dev
           libgtest-dev libbenchmark-dev)
+case "${1:-}" in
+  "") ;;
+  --tests) packages+=(chromium) ;;
+  *) echo "install-deps: unknown option '$1' (expected --tests or nothing)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,6 @@
 #pragma once
 // A headless-Chromium screenshot of an HTML page, for tests that check a report renders
-// (Chromium is installed on development machines, not in CI: callers skip without it).
+// (cmake/install-deps.sh --tests installs Chromium; callers skip without it).
 
 #include <cstdlib>
 #include <filesystem>
@@ -14,7 +14,7 @@ inline bool haveChromium() { return std::filesystem::exists("/usr/bin/chromium")
 /// returns Chromium's exit status.
 inline int screenshot(const std::filesystem::path& page, const std::filesystem::path& png,
                       const std::filesystem::path& scratch) {
-    const std::string command = "/usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+    const std::string command = "/usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --disable-quic --no-first-run "
                                 "--disable-background-networking --disable-component-update --disable-sync "
                                 "--user-data-dir=" + (scratch / "chromium").string() +
                                 " --window-size=1400,2000 --screenshot=" + png.string() + " file://" +
