@@ -224,7 +224,7 @@ TEST_F(CurveRun, ReportDrawsProfilesWearDepthAndParameters) {
     for (const char* title : {"Wheelset 1: flange", "accumulated wear depth", "Sd [mm]", "qR [mm]", "Tw [mm]"})
         EXPECT_NE(page.find(title), std::string::npos) << title;
 
-    // Rendered by a browser where one is installed (apt-get install chromium).
+    // Rendered by a browser where one is installed (cmake/install-deps.sh --tests installs it).
     if (!test::haveChromium()) GTEST_SKIP() << "no /usr/bin/chromium: the page was not rendered";
     const fs::path png = scratch() / "report.png";
     ASSERT_EQ(test::screenshot(scratch() / "curve-1/report.html", png, scratch()), 0);
