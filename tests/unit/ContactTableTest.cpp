@@ -466,3 +466,33 @@ TEST(ContactTable, APointThatANodeLacksFadesInAtTheSameSlopeWhateverTheNodeSpaci
         EXPECT_LT(slope, 12.0) << "nodes " << 1e3 * spacing << " mm apart";
     }
 }
+
+TEST(ContactTable, EveryPointsSeparationBlendsItsNodesWithWeightsSummingToOne) {
+    // A point blended from nodes some of which hold no separation function for it (the rigid
+    // search gives none for a basin too narrow for two samples): its separation blended the
+    // others with weights renormalised over all of them, summing below one, and so read its
+    // arcs and radius scaled down. On a flank worn 48,000 km against the synthetic worn R65,
+    // 0.2 % of the points swept here at either node spacing; in the 0.05 mm tables' full run a
+    // flank point at rail arc 30.6 mm read 23.6 mm (a sum of 0.768), its patch took the normal
+    // of the worn rail's vertical face there and wore the flange 10 mm of arc nearer its tip.
+    for (double spacing : {0.1e-3, 0.05e-3}) {
+        const ContactTable table = wornWheelTable("gost10791-worn-48000km-fine.prf", 15e-3, spacing);
+        WheelsetContact c;
+        int points = 0, off = 0;
+        for (double yaw = 0.0; yaw <= 0.0101; yaw += 0.0005)
+            for (double y = -14.9e-3; y <= 14.9e-3; y += 0.0017e-3) {
+                ASSERT_TRUE(table.lookup(y, yaw, c));
+                for (const SideContact& side : c.sides)
+                    for (int p = 0; p < side.count; ++p) {
+                        const SeparationView& h = side.points[p].separation;
+                        if (h.sourceCount() == 0) continue;
+                        double sum = 0.0;
+                        for (int i = 0; i < h.sourceCount(); ++i) sum += h.source(i).weight;
+                        ++points;
+                        if (std::abs(sum - 1.0) > 1e-12) ++off;
+                    }
+            }
+        EXPECT_GT(points, 1000);
+        EXPECT_EQ(off, 0) << "of " << points << " points, nodes " << 1e3 * spacing << " mm apart";
+    }
+}

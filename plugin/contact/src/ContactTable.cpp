@@ -585,11 +585,19 @@ void ContactTable::fill(const Cell& c, double y, double yaw, WheelsetContact& ou
             cp.separation.clear();
             cp.separation.setStep(separationStep_);
             if (!wear_[s].empty()) cp.separation.setWear(&wear_[s]);
+            // The separation blends the members that carry one (a node's point may have none),
+            // renormalised over them. Over all members, a view's weights summed below one and
+            // scaled every sample down, its arcs and radius with it: a flank point at rail arc
+            // 30.6 mm read 23.6 mm, where the worn rail's face stands vertical, and its patch
+            // took that face's normal and booked its wear 10 mm of arc down the flange.
+            double carried = 0.0;
+            for (int m = 0; m < id.size; ++m)
+                if (id.members[m].count >= 2) carried += id.members[m].weight;
             for (int m = 0; m < id.size; ++m) {
                 const Member& mb = id.members[m];
                 if (mb.count < 2 || mb.weight == 0.0) continue;
                 cp.separation.add({mb.nodes, mb.count, mb.origin, g.railArc - mb.geometry->railArc,
-                                   mb.weight / id.weight});
+                                   mb.weight / carried});
             }
         }
         // Keep lateral order of points, as the online search gives them.
