@@ -349,9 +349,9 @@ TEST(WheelsetTrackContact, TheDefaultTableBlendsBetweenItsNodesNearAnOnlineSearc
     // GOST 10791 on R65 at 1:20 (the sample's), pressed 60 µm at poses between the table's nodes
     // out to flange contact, at three yaws: the patches of the table's blended rigid state
     // against those of the online search at the same pose. Seen: the frictional power
-    // (the wear's source) within 0.36 % on average, 3.4 % of the wheels more than 2 % off (with
-    // nodes every 0.05 mm 0.15 % and 0.7 %; on worn wheels on a worn rail in the sample's R350
-    // curve 0.87 % and 7.6 %, against 0.34 % and 2.7 % at 0.05 mm).
+    // (the wear's source) within 0.15 % on average, 0.7 % of the wheels more than 2 % off (with
+    // nodes every 0.1 mm, the default before, 0.36 % and 3.4 %; on worn wheels on a worn rail in
+    // the sample's R350 curve 0.34 % and 2.7 %, against 0.87 % and 7.6 % at 0.1 mm).
     const Profile wheel = makeGostWagonWheel(), rail = makeR65();
     const WheelsetContactGeometry geometry{wheel, wheel, rail, rail, {1.440, 0.070, 0.475}, {1.520, 0.013, 1.0 / 20}};
     const ContactTable table{geometry, WheelsetTrackContact::defaultTableOptions()};
@@ -386,6 +386,6 @@ TEST(WheelsetTrackContact, TheDefaultTableBlendsBetweenItsNodesNearAnOnlineSearc
                 if (std::abs(pa - pb) > 0.02 * pb) ++off;
             }
         }
-    EXPECT_LT(error / power, 0.005) << "mean error of the frictional power";
-    EXPECT_LT(off, 0.05 * wheels) << off << " of " << wheels;
+    EXPECT_LT(error / power, 0.0025) << "mean error of the frictional power";
+    EXPECT_LT(off, 0.015 * wheels) << off << " of " << wheels;
 }

@@ -53,15 +53,13 @@ ContactTable::Options WheelsetTrackContact::defaultTableOptions() {
     // lie apart by the widening: a wheelset flanging on the outer rail lies the flangeway plus
     // the whole widening off the inner rail's centred position — on 1520 mm track with 10 mm of
     // widening 10 + 10 mm with new wheels, and 9 mm more with flanges worn to Sd's limit.
-    // Nodes every 0.1 mm. On worn wheels, where the contact runs fast across conformal treads
-    // and flanges, the blended rigid state puts the frictional power of 7 % of the poses more
-    // than 2 % off an online evaluation (0.9 % on average, up to 40 % on a flange; 0.34 % and
-    // 2.6 % at 0.05 mm). The denser nodes are not the default yet: their full run wore a flank
-    // 2 mm deep in one 10 km step, through a patch frame turned past 90° (since taken from the
-    // rail's own normal, KikPiotrowski.h; continued with it, no burst), and a full run from the
-    // start with the mended patch is still to make (README, "Wheel wear").
+    // Nodes every 0.05 mm. On worn wheels, where the contact runs fast across conformal treads
+    // and flanges, the blended rigid state puts the frictional power of 2.6 % of the poses more
+    // than 2 % off an online evaluation (0.34 % on average); with nodes every 0.1 mm 7 % (0.9 %,
+    // up to 40 % on a flange), and tables rebuilt at every wear step then read 5 % more tread
+    // wear than tables carrying the wear, 1.4 % less at 0.05 mm (README, "Wheel wear").
     o.lateralRange = 30e-3;
-    o.lateralNodes = 601;
+    o.lateralNodes = 1201;
     o.yawNodes = {0.0, 0.005, 0.010, 0.020, 0.040};
     return o;
 }
